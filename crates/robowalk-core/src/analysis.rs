@@ -1,0 +1,140 @@
+//! Per-sample series of one design over a window (MODEL.md §6–8): the device's angles,
+//! speeds, torques and forces, and the user's response with and without the robot.
+//! Samples the robot cannot reach are NaN in every "with robot" series.
+
+use crate::augmented::{
+    device_sample, fast_response, slow_response, DeviceSample, Precompute, ResponseLayout, LEFT, RIGHT,
+};
+use crate::cost::{evaluate, CostSpec, Evaluation};
+use crate::error::Result;
+use crate::human::batch::States;
+use crate::human::{Data, HumanModel};
+use crate::robot::dynamics::rail_forces;
+use crate::robot::{Design, LegGeometry};
+use crate::strategy::window_samples;
+
+/// One robot leg's series (one entry per window sample).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct LegSeries {
+    /// θ₁, θ₂ (rad); θ̇₂, the motor speed (rad/s); θ̈₂ (rad/s²).
+    pub theta1: Vec<f64>,
+    pub theta2: Vec<f64>,
+    pub theta2_rate: Vec<f64>,
+    pub theta2_accel: Vec<f64>,
+    /// Motor torque Tm (N·m).
+    pub tm: Vec<f64>,
+    /// Rail-force magnitudes F₁, F₂ (N, positive pushes the bearing toward O).
+    pub f1: Vec<f64>,
+    pub f2: Vec<f64>,
+    /// Knee force A (lower on upper link), ankle force B (shoe on lower link), the
+    /// leg's seat force on the user (N, ground axes), `[x, y]` per sample.
+    pub knee_force: Vec<[f64; 2]>,
+    pub ankle_force: Vec<[f64; 2]>,
+    pub seat_force: Vec<[f64; 2]>,
+}
+
+impl LegSeries {
+    fn push_nan(&mut self) {
+        let nan = f64::NAN;
+        for v in [
+            &mut self.theta1,
+            &mut self.theta2,
+            &mut self.theta2_rate,
+            &mut self.theta2_accel,
+            &mut self.tm,
+            &mut self.f1,
+            &mut self.f2,
+        ] {
+            v.push(nan);
+        }
+        for v in [&mut self.knee_force, &mut self.ankle_force, &mut self.seat_force] {
+            v.push([nan; 2]);
+        }
+    }
+}
+
+/// Everything about one design over a window.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Analysis {
+    /// The window's sample indices.
+    pub samples: Vec<usize>,
+    /// Whether both legs reach E at each sample.
+    pub reachable: Vec<bool>,
+    /// `(left, right)`.
+    pub legs: [LegSeries; 2],
+    /// Total seat force on the user (N, ground), `[x, y]`; `x` is the disturbing force Fx.
+    pub seat_force: Vec<[f64; 2]>,
+    /// The user's response (rows of [`ResponseLayout`]) with and without the robot,
+    /// row-major `n × layout.len()`.
+    pub with_robot: Vec<f64>,
+    pub without_robot: Vec<f64>,
+    pub layout: ResponseLayout,
+    /// The design's score on `spec` over the window.
+    pub evaluation: Evaluation,
+}
+
+/// Analyzes `design` on the window `window` of `pre`. With `slow = Some((model,
+/// states))` the user's response comes from the full RNEA (the slow path) instead of
+/// the precomputed linear map.
+pub fn analyze(
+    pre: &Precompute,
+    window: &[usize],
+    design: &Design,
+    spec: &CostSpec,
+    slow: Option<(&HumanModel, &States)>,
+) -> Result<Analysis> {
+    design.validate()?;
+    spec.validate()?;
+    let samples = window_samples(pre, window)?;
+    let geom = LegGeometry::new(design, &pre.settings.device);
+    let mut data = slow.map(|(model, _)| Data::new(model));
+    let n_out = pre.layout.len();
+    let mut out = Analysis {
+        samples: window.to_vec(),
+        reachable: Vec::with_capacity(samples.len()),
+        legs: [LegSeries::default(), LegSeries::default()],
+        seat_force: Vec::with_capacity(samples.len()),
+        with_robot: Vec::with_capacity(samples.len() * n_out),
+        without_robot: Vec::with_capacity(samples.len() * n_out),
+        layout: pre.layout.clone(),
+        evaluation: evaluate(pre, &samples, design, spec),
+    };
+    for ctx in &samples {
+        out.without_robot.extend_from_slice(&ctx.y0);
+        match device_sample(ctx, &geom, design, &pre.attach, pre.gravity, pre.support_target()) {
+            DeviceSample::Unreachable { .. } => {
+                out.reachable.push(false);
+                out.legs.iter_mut().for_each(LegSeries::push_nan);
+                out.seat_force.push([f64::NAN; 2]);
+                out.with_robot.extend(std::iter::repeat_n(f64::NAN, n_out));
+            }
+            DeviceSample::Reached { legs, loads } => {
+                out.reachable.push(true);
+                for leg in [LEFT, RIGHT] {
+                    let (k, f) = (&legs[leg].kin, &legs[leg].forces);
+                    let s = &mut out.legs[leg];
+                    let (f1, f2) = rail_forces(&geom, k, f.seat);
+                    s.theta1.push(k.theta1());
+                    s.theta2.push(k.theta2());
+                    s.theta2_rate.push(k.theta2_rate());
+                    s.theta2_accel.push(k.theta2_accel());
+                    s.tm.push(f.tm);
+                    s.f1.push(f1);
+                    s.f2.push(f2);
+                    s.knee_force.push([f.a.x, f.a.y]);
+                    s.ankle_force.push([f.b.x, f.b.y]);
+                    s.seat_force.push([f.seat.x, f.seat.y]);
+                }
+                out.seat_force.push([loads.seat.x, loads.seat.y]);
+                let y = match (slow, data.as_mut()) {
+                    (Some((model, states)), Some(data)) => {
+                        slow_response(model, data, states, pre, ctx, &loads)?
+                    }
+                    _ => fast_response(ctx, &loads),
+                };
+                out.with_robot.extend_from_slice(&y);
+            }
+        }
+    }
+    Ok(out)
+}

@@ -1,0 +1,395 @@
+//! Costs, constraints and Deb's feasibility rules (MODEL.md §9, paper Eqs. 25–34).
+//!
+//! Over a window of samples:
+//! * J₁ (one sample) and J₂ (the window): `Σ (w_Fx Fx² + w_Tm Tm,stance²)`;
+//! * J₃ (human model in the loop): `Σ (w_knee (τ²knee,L + τ²knee,R) + w_TmL Tm,L² +
+//!   w_TmR Tm,R² + w_Fx Fx²)`.
+//!
+//! Next to the cost, every evaluation returns a **violation** `v ≥ 0`: the sum of each
+//! constraint's shortfall divided by its scale (per sample, and once per design for
+//! LL₁); `v = 0` is feasible. An unreachable sample adds only its reach shortfall. A
+//! non-finite result makes `v = +∞`. Candidates are compared by Deb's rules: the lower
+//! violation wins; at equal violation, the lower cost.
+
+use crate::augmented::{
+    device_sample, fast_knee_torques, DeviceSample, Precompute, SampleContext, LEFT, RIGHT,
+};
+use crate::error::{Error, Result};
+use crate::robot::{Design, LegGeometry};
+
+/// Which cost to minimize.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Objective {
+    /// J₁/J₂: disturbing force and stance motor torque (per sample or over the window).
+    ForceAndTorque,
+    /// J₃: knee torques of the human model in the loop, both motor torques, optional Fx.
+    HumanInTheLoop,
+}
+
+/// Weights of the cost terms (each multiplies a sum of squares).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Weights {
+    /// `Fx²` (J₁, J₂: w₁; J₃: w₄).
+    pub fx: f64,
+    /// `Tm,stance²` (J₁, J₂: w₂).
+    pub tm_stance: f64,
+    /// `τ²knee,L + τ²knee,R` (J₃: w₁).
+    pub knee: f64,
+    /// `Tm,L²` (J₃: w₂).
+    pub tm_left: f64,
+    /// `Tm,R²` (J₃: w₃).
+    pub tm_right: f64,
+}
+
+impl Weights {
+    /// The paper's defaults for an objective: all ones, and no Fx term in J₃.
+    pub fn defaults(objective: Objective) -> Weights {
+        match objective {
+            Objective::ForceAndTorque => Weights {
+                fx: 1.0,
+                tm_stance: 1.0,
+                knee: 0.0,
+                tm_left: 0.0,
+                tm_right: 0.0,
+            },
+            Objective::HumanInTheLoop => Weights {
+                fx: 0.0,
+                tm_stance: 0.0,
+                knee: 1.0,
+                tm_left: 1.0,
+                tm_right: 1.0,
+            },
+        }
+    }
+
+    fn validate(&self) -> Result<()> {
+        let all = [self.fx, self.tm_stance, self.knee, self.tm_left, self.tm_right];
+        if all.iter().any(|w| !(w.is_finite() && *w >= 0.0)) {
+            return Err(Error::Config(format!(
+                "weights must be finite and ≥ 0, got {self:?}"
+            )));
+        }
+        Ok(())
+    }
+}
+
+/// The constraints of MODEL.md §9: limits, scales and switches.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Constraints {
+    /// The robot reaches E: `|L − r| ≤ P ≤ L + r`; shortfall scale (m).
+    pub reach: bool,
+    pub reach_scale: f64,
+    /// Sitting clearance `LL₁ ≥ ll1_min` (m), scale (m).
+    pub ll1: bool,
+    pub ll1_min: f64,
+    pub ll1_scale: f64,
+    /// Robot knees away from full extension, `|θ₂| ≥ theta2_min` (rad), scale (rad).
+    pub theta2: bool,
+    pub theta2_min: f64,
+    pub theta2_scale: f64,
+    /// Seat stays attached: stance `|Tm| ≥ tm_min` (N·m), scale (N·m).
+    pub seat: bool,
+    pub tm_min: f64,
+    pub tm_scale: f64,
+}
+
+impl Default for Constraints {
+    fn default() -> Self {
+        Constraints {
+            reach: true,
+            reach_scale: 0.01,
+            ll1: true,
+            ll1_min: 0.20,
+            ll1_scale: 0.01,
+            theta2: true,
+            theta2_min: 15f64.to_radians(),
+            theta2_scale: 1f64.to_radians(),
+            seat: true,
+            tm_min: 8.0,
+            tm_scale: 1.0,
+        }
+    }
+}
+
+impl Constraints {
+    fn validate(&self) -> Result<()> {
+        let scales = [
+            ("reach_scale", self.reach_scale),
+            ("ll1_scale", self.ll1_scale),
+            ("theta2_scale", self.theta2_scale),
+            ("tm_scale", self.tm_scale),
+        ];
+        for (name, s) in scales {
+            if !(s.is_finite() && s > 0.0) {
+                return Err(Error::Config(format!(
+                    "constraint {name} = {s} must be finite and > 0"
+                )));
+            }
+        }
+        let limits = [
+            ("ll1_min", self.ll1_min),
+            ("theta2_min", self.theta2_min),
+            ("tm_min", self.tm_min),
+        ];
+        for (name, v) in limits {
+            if !v.is_finite() {
+                return Err(Error::Config(format!("constraint {name} = {v} must be finite")));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Sums of squares over the window's reachable samples, and their count.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct CostTerms {
+    pub fx2: f64,
+    pub tm_stance2: f64,
+    /// Both knees: `Σ (τ²L + τ²R)`.
+    pub knee2: f64,
+    pub tm_left2: f64,
+    pub tm_right2: f64,
+    /// Reachable samples that contributed.
+    pub samples: usize,
+    /// Samples with a stance leg among them.
+    pub stance_samples: usize,
+}
+
+impl CostTerms {
+    /// Root mean square of a sum of squares over `n` values (0 when `n` = 0).
+    pub fn rms(sum_squares: f64, n: usize) -> f64 {
+        if n == 0 {
+            0.0
+        } else {
+            (sum_squares / n as f64).sqrt()
+        }
+    }
+}
+
+/// One candidate's score.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Evaluation {
+    pub cost: f64,
+    pub violation: f64,
+    pub terms: CostTerms,
+}
+
+impl Evaluation {
+    /// The worst possible score (every candidate beats it).
+    pub const WORST: Evaluation = Evaluation {
+        cost: f64::INFINITY,
+        violation: f64::INFINITY,
+        terms: CostTerms {
+            fx2: 0.0,
+            tm_stance2: 0.0,
+            knee2: 0.0,
+            tm_left2: 0.0,
+            tm_right2: 0.0,
+            samples: 0,
+            stance_samples: 0,
+        },
+    };
+
+    /// Deb's feasibility rules: `true` if `self` is strictly better than `other`.
+    #[inline]
+    pub fn better_than(&self, other: &Evaluation) -> bool {
+        self.violation < other.violation || (self.violation == other.violation && self.cost < other.cost)
+    }
+
+    #[inline]
+    pub fn is_feasible(&self) -> bool {
+        self.violation == 0.0
+    }
+}
+
+/// Everything that defines a cost function except the samples.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CostSpec {
+    pub objective: Objective,
+    pub weights: Weights,
+    pub constraints: Constraints,
+}
+
+impl CostSpec {
+    pub fn new(objective: Objective) -> CostSpec {
+        CostSpec {
+            objective,
+            weights: Weights::defaults(objective),
+            constraints: Constraints::default(),
+        }
+    }
+
+    pub fn validate(&self) -> Result<()> {
+        self.weights.validate()?;
+        self.constraints.validate()
+    }
+
+    fn cost_of(&self, t: &CostTerms) -> f64 {
+        let w = &self.weights;
+        match self.objective {
+            Objective::ForceAndTorque => w.fx * t.fx2 + w.tm_stance * t.tm_stance2,
+            Objective::HumanInTheLoop => {
+                w.knee * t.knee2 + w.tm_left * t.tm_left2 + w.tm_right * t.tm_right2 + w.fx * t.fx2
+            }
+        }
+    }
+}
+
+/// Scores `design` over `window` (samples of `pre`) on the fast path.
+pub fn evaluate(pre: &Precompute, window: &[SampleContext], design: &Design, spec: &CostSpec) -> Evaluation {
+    let geom = LegGeometry::new(design, &pre.settings.device);
+    let c = &spec.constraints;
+    let mut violation = 0.0;
+    if c.ll1 && geom.ll1 < c.ll1_min {
+        violation += (c.ll1_min - geom.ll1) / c.ll1_scale;
+    }
+    let cos_theta2_min = c.theta2_min.cos();
+    let with_knees = spec.objective == Objective::HumanInTheLoop && spec.weights.knee != 0.0;
+    let target = pre.support_target();
+    let mut t = CostTerms::default();
+    let mut finite = true;
+    for ctx in window {
+        let (legs, loads) = match device_sample(ctx, &geom, design, &pre.attach, pre.gravity, target) {
+            DeviceSample::Unreachable { shortfall } => {
+                if c.reach {
+                    violation += shortfall / c.reach_scale;
+                }
+                continue;
+            }
+            DeviceSample::Reached { legs, loads } => (legs, loads),
+        };
+        if c.theta2 {
+            for leg in &legs {
+                // On the knee-forward branch θ₂ ∈ [−π, 0], so |θ₂| = acos(cos θ₂).
+                if leg.kin.cos_theta2 > cos_theta2_min {
+                    violation += (c.theta2_min - leg.kin.cos_theta2.min(1.0).acos()) / c.theta2_scale;
+                }
+            }
+        }
+        let tm = [legs[LEFT].forces.tm, legs[RIGHT].forces.tm];
+        let fx = loads.seat.x;
+        t.samples += 1;
+        t.fx2 += fx * fx;
+        t.tm_left2 += tm[LEFT] * tm[LEFT];
+        t.tm_right2 += tm[RIGHT] * tm[RIGHT];
+        if let Some(s) = ctx.phase.stance() {
+            t.stance_samples += 1;
+            t.tm_stance2 += tm[s] * tm[s];
+            if c.seat && tm[s].abs() < c.tm_min {
+                violation += (c.tm_min - tm[s].abs()) / c.tm_scale;
+            }
+        }
+        if with_knees {
+            let [kl, kr] = fast_knee_torques(ctx, &loads);
+            t.knee2 += kl * kl + kr * kr;
+        }
+        finite &= fx.is_finite() && tm[LEFT].is_finite() && tm[RIGHT].is_finite();
+    }
+    let cost = spec.cost_of(&t);
+    if !finite || !cost.is_finite() || violation.is_nan() {
+        return Evaluation {
+            cost: f64::INFINITY,
+            violation: f64::INFINITY,
+            terms: t,
+        };
+    }
+    Evaluation {
+        cost,
+        violation,
+        terms: t,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::augmented::tests::{attachment, synthetic_states};
+    use crate::augmented::{AugmentedSettings, Phase};
+    use crate::human::batch::States;
+    use crate::human::test_models::gait_like;
+
+    fn precompute() -> Precompute {
+        let model = gait_like();
+        let s = synthetic_states(30);
+        let states = States::new(&model, &s.0, &s.1, &s.2).unwrap();
+        let phase = vec![Phase::SspL; 30];
+        Precompute::new(
+            &model,
+            &states,
+            &phase,
+            attachment(&model),
+            AugmentedSettings::default(),
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn deb_rules_prefer_feasibility_then_cost() {
+        let e = |cost, violation| Evaluation {
+            cost,
+            violation,
+            terms: CostTerms::default(),
+        };
+        assert!(e(1e9, 0.0).better_than(&e(1.0, 0.1)));
+        assert!(e(1.0, 0.0).better_than(&e(2.0, 0.0)));
+        assert!(e(5.0, 2.0).better_than(&e(1.0, 3.0)));
+        assert!(e(1.0, 3.0).better_than(&e(5.0, 3.0)));
+        assert!(!e(1.0, 0.0).better_than(&e(1.0, 0.0)));
+        assert!(e(1.0, 0.0).better_than(&Evaluation::WORST));
+    }
+
+    #[test]
+    fn cost_is_the_weighted_sum_of_its_terms() {
+        let pre = precompute();
+        let design = Design::intuitive();
+        let mut spec = CostSpec::new(Objective::HumanInTheLoop);
+        spec.weights.fx = 0.5;
+        let ev = evaluate(&pre, &pre.samples, &design, &spec);
+        let t = ev.terms;
+        assert!(t.samples == 30 && t.knee2 > 0.0 && t.fx2 > 0.0);
+        let expect = t.knee2 + t.tm_left2 + t.tm_right2 + 0.5 * t.fx2;
+        assert!((ev.cost - expect).abs() < 1e-12 * expect);
+        // In a left-SSP window the right leg swings with Tm = 0, so w₃'s term is zero.
+        assert_eq!(t.tm_right2, 0.0);
+        assert!((t.tm_stance2 - t.tm_left2).abs() < 1e-12 * t.tm_left2);
+        // J₂ on the same window uses Fx and the stance torque.
+        let j2 = evaluate(
+            &pre,
+            &pre.samples,
+            &design,
+            &CostSpec::new(Objective::ForceAndTorque),
+        );
+        assert!((j2.cost - (t.fx2 + t.tm_stance2)).abs() < 1e-9 * j2.cost);
+    }
+
+    #[test]
+    fn violation_adds_each_shortfall_over_its_scale() {
+        let pre = precompute();
+        // LL₁ of (0.3, R 0.32, 20°) is 0.109 m: 9.1 scale units short of 0.20 m.
+        let design = Design::new(0.3, 0.71, 0.32, 20f64.to_radians());
+        let mut spec = CostSpec::new(Objective::ForceAndTorque);
+        spec.constraints.reach = false;
+        spec.constraints.theta2 = false;
+        spec.constraints.seat = false;
+        let geom = LegGeometry::new(&design, &pre.settings.device);
+        let ev = evaluate(&pre, &pre.samples, &design, &spec);
+        assert!((ev.violation - (0.20 - geom.ll1) / 0.01).abs() < 1e-12);
+        // A design too short to reach any sample: only reach shortfalls, no cost terms.
+        let tiny = Design::new(0.2, 0.2, 0.2, 0.3);
+        let ev = evaluate(
+            &pre,
+            &pre.samples,
+            &tiny,
+            &CostSpec::new(Objective::ForceAndTorque),
+        );
+        let reach: f64 = pre
+            .samples
+            .iter()
+            .map(|s| s.reach.iter().map(|p| (p - 0.4).max(0.0)).sum::<f64>())
+            .sum();
+        let ll1 = LegGeometry::new(&tiny, &pre.settings.device).ll1;
+        assert!((ev.violation - (reach / 0.01 + (0.2 - ll1) / 0.01)).abs() < 1e-9);
+        assert_eq!(ev.terms.samples, 0);
+        assert_eq!(ev.cost, 0.0);
+    }
+}

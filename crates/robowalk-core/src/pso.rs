@@ -1,0 +1,579 @@
+//! Global-best particle swarm optimization with Deb's feasibility rules (MODEL.md §10).
+//!
+//! Positions live in normalized coordinates `[0, 1]ᵈ`; per iteration
+//! `v ← w v + c₁ r₁ (pbest − x) + c₂ r₂ (gbest − x)` (clamped to `±v_max`),
+//! `x ← x + v`, a position leaving the box is clipped to it and that velocity component
+//! zeroed. Personal and global bests are updated with [`Evaluation::better_than`].
+//!
+//! **Deterministic**: every random number is drawn on the calling thread, in a fixed
+//! order, from one ChaCha8 stream seeded by the seed; only the evaluations run in
+//! parallel (rayon, one particle per task), and their results are reduced in particle
+//! order. The same seed gives the same result bit for bit on any number of threads.
+
+use std::time::Instant;
+
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rayon::prelude::*;
+
+use crate::cost::Evaluation;
+use crate::error::{Error, Result};
+
+/// The largest design dimension the swarm handles (the extended design has 7).
+pub const MAX_DIM: usize = 16;
+
+/// PSO settings (defaults: MODEL.md §10).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PsoSettings {
+    pub particles: usize,
+    pub iterations: usize,
+    /// Inertia weight `w`.
+    pub inertia: f64,
+    /// Cognitive coefficient `c₁`.
+    pub cognitive: f64,
+    /// Social coefficient `c₂`.
+    pub social: f64,
+    /// Velocity clamp, as a fraction of each dimension's range.
+    pub velocity_clamp: f64,
+    /// Initial velocities are uniform in `±initial_velocity` (fraction of the range).
+    pub initial_velocity: f64,
+    pub seed: u64,
+    /// Stop when the best cost improved by less than `stall_tolerance` (relative) over
+    /// this many iterations (with the violation unchanged); `None`: never.
+    pub stall_iterations: Option<usize>,
+    pub stall_tolerance: f64,
+    /// Stop after this many seconds of wall time; `None`: never.
+    pub time_budget: Option<f64>,
+}
+
+impl Default for PsoSettings {
+    fn default() -> Self {
+        PsoSettings {
+            particles: 500,
+            iterations: 100,
+            inertia: 0.7298,
+            cognitive: 1.49618,
+            social: 1.49618,
+            velocity_clamp: 0.2,
+            initial_velocity: 0.1,
+            seed: 0,
+            stall_iterations: None,
+            stall_tolerance: 1e-9,
+            time_budget: None,
+        }
+    }
+}
+
+impl PsoSettings {
+    pub fn validate(&self) -> Result<()> {
+        if self.particles < 1 {
+            return Err(Error::Config(format!(
+                "particles = {} must be ≥ 1",
+                self.particles
+            )));
+        }
+        if self.iterations < 1 {
+            return Err(Error::Config(format!(
+                "iterations = {} must be ≥ 1",
+                self.iterations
+            )));
+        }
+        let coefficients = [
+            ("inertia", self.inertia),
+            ("cognitive", self.cognitive),
+            ("social", self.social),
+            ("velocity_clamp", self.velocity_clamp),
+            ("initial_velocity", self.initial_velocity),
+            ("stall_tolerance", self.stall_tolerance),
+        ];
+        for (name, v) in coefficients {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(Error::Config(format!("PSO {name} = {v} must be finite and ≥ 0")));
+            }
+        }
+        if self.stall_iterations == Some(0) {
+            return Err(Error::Config("stall_iterations must be ≥ 1 (or None)".into()));
+        }
+        if let Some(t) = self.time_budget {
+            if t.is_nan() || t <= 0.0 {
+                return Err(Error::Config(format!("time_budget = {t} s must be > 0")));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// A box of design values: `lower[i] < upper[i]`, all finite.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Bounds {
+    pub lower: Vec<f64>,
+    pub upper: Vec<f64>,
+}
+
+impl Bounds {
+    pub fn new(lower: Vec<f64>, upper: Vec<f64>) -> Result<Bounds> {
+        if lower.len() != upper.len() || lower.is_empty() || lower.len() > MAX_DIM {
+            return Err(Error::Config(format!(
+                "bounds need 1 to {MAX_DIM} (lower, upper) pairs of equal length, got {} and {}",
+                lower.len(),
+                upper.len()
+            )));
+        }
+        for (i, (lo, hi)) in lower.iter().zip(&upper).enumerate() {
+            if !(lo.is_finite() && hi.is_finite() && lo < hi) {
+                return Err(Error::Config(format!(
+                    "bounds of variable {i}: lower {lo} must be finite and below upper {hi}"
+                )));
+            }
+        }
+        Ok(Bounds { lower, upper })
+    }
+
+    #[inline]
+    pub fn dim(&self) -> usize {
+        self.lower.len()
+    }
+
+    /// From normalized `[0, 1]` coordinates to design values (into `out`).
+    #[inline]
+    pub fn denormalize(&self, z: &[f64], out: &mut [f64]) {
+        for i in 0..z.len() {
+            out[i] = self.lower[i] + z[i] * (self.upper[i] - self.lower[i]);
+        }
+    }
+
+    /// From design values to normalized coordinates.
+    pub fn normalize(&self, x: &[f64]) -> Vec<f64> {
+        x.iter()
+            .enumerate()
+            .map(|(i, v)| (v - self.lower[i]) / (self.upper[i] - self.lower[i]))
+            .collect()
+    }
+}
+
+/// What the progress callback sees after each iteration.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Progress {
+    /// Iterations done (1-based) and planned.
+    pub iteration: usize,
+    pub iterations: usize,
+    pub best: Evaluation,
+    pub evaluations: usize,
+}
+
+/// One entry of the convergence history.
+#[derive(Clone, Debug, PartialEq)]
+pub struct HistoryEntry {
+    pub best: Evaluation,
+    /// The global best design after this iteration (design units).
+    pub x: Vec<f64>,
+}
+
+/// Why the swarm stopped.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StopReason {
+    Iterations,
+    Stalled,
+    TimeBudget,
+}
+
+/// A swarm: positions, velocities, personal bests, global best (normalized units).
+#[derive(Clone, Debug)]
+pub struct Swarm {
+    pub bounds: Bounds,
+    pub settings: PsoSettings,
+    dim: usize,
+    x: Vec<f64>,
+    v: Vec<f64>,
+    pbest_x: Vec<f64>,
+    pbest: Vec<Evaluation>,
+    gbest_x: Vec<f64>,
+    gbest: Evaluation,
+    evals: Vec<Evaluation>,
+    rng: ChaCha8Rng,
+    pub evaluations: usize,
+}
+
+impl Swarm {
+    /// A swarm placed uniformly in the box, velocities uniform in `±initial_velocity`;
+    /// nothing evaluated yet.
+    pub fn new(bounds: Bounds, settings: PsoSettings) -> Result<Swarm> {
+        settings.validate()?;
+        let dim = bounds.dim();
+        let n = settings.particles;
+        let mut rng = ChaCha8Rng::seed_from_u64(settings.seed);
+        let x: Vec<f64> = (0..n * dim).map(|_| rng.random::<f64>()).collect();
+        let v0 = settings.initial_velocity;
+        let v: Vec<f64> = (0..n * dim)
+            .map(|_| v0 * (2.0 * rng.random::<f64>() - 1.0))
+            .collect();
+        Ok(Swarm {
+            bounds,
+            settings,
+            dim,
+            pbest_x: x.clone(),
+            x,
+            v,
+            pbest: vec![Evaluation::WORST; n],
+            gbest_x: vec![0.5; dim],
+            gbest: Evaluation::WORST,
+            evals: vec![Evaluation::WORST; n],
+            rng,
+            evaluations: 0,
+        })
+    }
+
+    /// Evaluates every particle's position in parallel and updates the bests.
+    pub fn evaluate<F>(&mut self, f: &F)
+    where
+        F: Fn(&[f64]) -> Evaluation + Sync,
+    {
+        evaluate_rows(&self.bounds, &self.x, self.dim, f, &mut self.evals);
+        self.evaluations += self.settings.particles;
+        for i in 0..self.settings.particles {
+            if self.evals[i].better_than(&self.pbest[i]) {
+                self.pbest[i] = self.evals[i];
+                let r = i * self.dim..(i + 1) * self.dim;
+                self.pbest_x[r.clone()].copy_from_slice(&self.x[r]);
+            }
+        }
+        self.update_global_best();
+    }
+
+    /// Re-scores the personal bests with a new cost function (the per-sample strategy's
+    /// step to the next sample) and takes the global best among them.
+    pub fn reevaluate_personal_bests<F>(&mut self, f: &F)
+    where
+        F: Fn(&[f64]) -> Evaluation + Sync,
+    {
+        evaluate_rows(&self.bounds, &self.pbest_x, self.dim, f, &mut self.pbest);
+        self.evaluations += self.settings.particles;
+        self.gbest = Evaluation::WORST;
+        self.update_global_best();
+    }
+
+    fn update_global_best(&mut self) {
+        for i in 0..self.settings.particles {
+            if self.pbest[i].better_than(&self.gbest) {
+                self.gbest = self.pbest[i];
+                self.gbest_x
+                    .copy_from_slice(&self.pbest_x[i * self.dim..(i + 1) * self.dim]);
+            }
+        }
+    }
+
+    /// Moves every particle once (the PSO update rule), then evaluates.
+    pub fn step<F>(&mut self, f: &F)
+    where
+        F: Fn(&[f64]) -> Evaluation + Sync,
+    {
+        let s = self.settings;
+        for i in 0..s.particles {
+            for d in 0..self.dim {
+                let k = i * self.dim + d;
+                let (r1, r2) = (self.rng.random::<f64>(), self.rng.random::<f64>());
+                let v = s.inertia * self.v[k]
+                    + s.cognitive * r1 * (self.pbest_x[k] - self.x[k])
+                    + s.social * r2 * (self.gbest_x[d] - self.x[k]);
+                let v = v.clamp(-s.velocity_clamp, s.velocity_clamp);
+                let x = self.x[k] + v;
+                (self.x[k], self.v[k]) = if (0.0..=1.0).contains(&x) {
+                    (x, v)
+                } else {
+                    (x.clamp(0.0, 1.0), 0.0)
+                };
+            }
+        }
+        self.evaluate(f);
+    }
+
+    /// The global best: its score and its design (design units).
+    pub fn best(&self) -> (Evaluation, Vec<f64>) {
+        let mut out = vec![0.0; self.dim];
+        self.bounds.denormalize(&self.gbest_x, &mut out);
+        (self.gbest, out)
+    }
+
+    /// Each particle's personal best design (design units), particle order.
+    pub fn personal_bests(&self) -> Vec<(Evaluation, Vec<f64>)> {
+        self.pbest_x
+            .chunks_exact(self.dim)
+            .zip(&self.pbest)
+            .map(|(z, e)| {
+                let mut out = vec![0.0; self.dim];
+                self.bounds.denormalize(z, &mut out);
+                (*e, out)
+            })
+            .collect()
+    }
+
+    pub fn history_entry(&self) -> HistoryEntry {
+        let (best, x) = self.best();
+        HistoryEntry { best, x }
+    }
+}
+
+/// Evaluates the normalized rows `z` (n × dim) in parallel into `out`.
+fn evaluate_rows<F>(bounds: &Bounds, z: &[f64], dim: usize, f: &F, out: &mut [Evaluation])
+where
+    F: Fn(&[f64]) -> Evaluation + Sync,
+{
+    z.par_chunks_exact(dim)
+        .zip(out.par_iter_mut())
+        .for_each(|(row, slot)| {
+            let mut x = [0.0; MAX_DIM];
+            bounds.denormalize(row, &mut x);
+            *slot = f(&x[..dim]);
+        });
+}
+
+/// The result of [`minimize`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct PsoOutcome {
+    pub best: Evaluation,
+    pub x: Vec<f64>,
+    /// One entry per iteration (entry 0: the initial swarm).
+    pub history: Vec<HistoryEntry>,
+    pub evaluations: usize,
+    pub iterations: usize,
+    pub stop: StopReason,
+    /// Seconds.
+    pub wall_time: f64,
+}
+
+/// Minimizes `f` over `bounds` (Deb's rules on its evaluations). `progress` is called
+/// after every iteration; returning `false` stops with [`Error::Interrupted`].
+pub fn minimize<F>(
+    f: &F,
+    bounds: Bounds,
+    settings: PsoSettings,
+    progress: &mut dyn FnMut(&Progress) -> bool,
+) -> Result<PsoOutcome>
+where
+    F: Fn(&[f64]) -> Evaluation + Sync,
+{
+    let start = Instant::now();
+    let mut swarm = Swarm::new(bounds, settings)?;
+    swarm.evaluate(f);
+    let mut history = vec![swarm.history_entry()];
+    let mut stop = StopReason::Iterations;
+    let mut done = 0;
+    while done < settings.iterations {
+        swarm.step(f);
+        done += 1;
+        history.push(swarm.history_entry());
+        let info = Progress {
+            iteration: done,
+            iterations: settings.iterations,
+            best: swarm.gbest,
+            evaluations: swarm.evaluations,
+        };
+        if !progress(&info) {
+            return Err(Error::Interrupted);
+        }
+        if stalled(&history, settings) {
+            stop = StopReason::Stalled;
+            break;
+        }
+        if settings
+            .time_budget
+            .is_some_and(|t| start.elapsed().as_secs_f64() >= t)
+        {
+            stop = StopReason::TimeBudget;
+            break;
+        }
+    }
+    let (best, x) = swarm.best();
+    Ok(PsoOutcome {
+        best,
+        x,
+        history,
+        evaluations: swarm.evaluations,
+        iterations: done,
+        stop,
+        wall_time: start.elapsed().as_secs_f64(),
+    })
+}
+
+fn stalled(history: &[HistoryEntry], settings: PsoSettings) -> bool {
+    let Some(window) = settings.stall_iterations else {
+        return false;
+    };
+    if history.len() <= window {
+        return false;
+    }
+    let (then, now) = (
+        &history[history.len() - 1 - window].best,
+        &history[history.len() - 1].best,
+    );
+    now.violation == then.violation
+        && (then.cost - now.cost) <= settings.stall_tolerance * then.cost.abs().max(f64::MIN_POSITIVE)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::cost::CostTerms;
+
+    fn scored(cost: f64, violation: f64) -> Evaluation {
+        Evaluation {
+            cost,
+            violation,
+            terms: CostTerms::default(),
+        }
+    }
+
+    fn run<F: Fn(&[f64]) -> Evaluation + Sync>(
+        f: &F,
+        lo: f64,
+        hi: f64,
+        dim: usize,
+        seed: u64,
+        iters: usize,
+    ) -> PsoOutcome {
+        let bounds = Bounds::new(vec![lo; dim], vec![hi; dim]).unwrap();
+        let settings = PsoSettings {
+            particles: 200,
+            iterations: iters,
+            seed,
+            ..PsoSettings::default()
+        };
+        minimize(f, bounds, settings, &mut |_| true).unwrap()
+    }
+
+    #[test]
+    fn finds_the_sphere_minimum() {
+        let f = |x: &[f64]| scored(x.iter().map(|v| (v - 1.0).powi(2)).sum(), 0.0);
+        let out = run(&f, -5.0, 5.0, 4, 1, 200);
+        assert!(out.x.iter().all(|v| (v - 1.0).abs() < 1e-6), "{:?}", out.x);
+        assert!(out.best.cost < 1e-12);
+    }
+
+    #[test]
+    fn finds_the_rosenbrock_minimum() {
+        let f = |x: &[f64]| {
+            let c = (0..3)
+                .map(|i| 100.0 * (x[i + 1] - x[i] * x[i]).powi(2) + (1.0 - x[i]).powi(2))
+                .sum();
+            scored(c, 0.0)
+        };
+        // Rosenbrock's curved valley is slow for PSO: 1000 iterations get within 2e-2.
+        let out = run(&f, -2.0, 2.0, 4, 2, 1000);
+        assert!(out.x.iter().all(|v| (v - 1.0).abs() < 2e-2), "{:?}", out.x);
+        assert!(out.best.cost < 1e-3, "{}", out.best.cost);
+    }
+
+    #[test]
+    fn finds_the_rastrigin_minimum() {
+        let f = |x: &[f64]| {
+            let c = 40.0
+                + x.iter()
+                    .map(|v| v * v - 10.0 * (2.0 * std::f64::consts::PI * v).cos())
+                    .sum::<f64>();
+            scored(c, 0.0)
+        };
+        let out = run(&f, -5.12, 5.12, 4, 3, 400);
+        assert!(out.x.iter().all(|v| v.abs() < 1e-4), "{:?}", out.x);
+        assert!(out.best.cost < 1e-6);
+    }
+
+    #[test]
+    fn respects_bounds_when_the_optimum_lies_outside() {
+        // Unconstrained minimum at x = 10; the box is [-1, 2]: the answer is the corner.
+        let seen = std::sync::Mutex::new((f64::INFINITY, f64::NEG_INFINITY));
+        let f = |x: &[f64]| {
+            let mut s = seen.lock().unwrap();
+            for v in x {
+                s.0 = s.0.min(*v);
+                s.1 = s.1.max(*v);
+            }
+            scored(x.iter().map(|v| (v - 10.0).powi(2)).sum(), 0.0)
+        };
+        let out = run(&f, -1.0, 2.0, 4, 4, 100);
+        let (lo, hi) = *seen.lock().unwrap();
+        assert!(lo >= -1.0 && hi <= 2.0, "evaluated outside the box: [{lo}, {hi}]");
+        assert!(out.x.iter().all(|v| (v - 2.0).abs() < 1e-9));
+    }
+
+    #[test]
+    fn never_returns_an_infeasible_best_when_a_feasible_point_is_known() {
+        // Feasible only where x₀ > 0.8; the cost prefers x₀ = −1 (infeasible, cheaper).
+        let f = |x: &[f64]| scored((x[0] + 1.0).powi(2) + x[1] * x[1], (0.8 - x[0]).max(0.0));
+        let out = run(&f, -2.0, 2.0, 2, 5, 100);
+        assert!(out.best.is_feasible());
+        assert!((out.x[0] - 0.8).abs() < 1e-3, "{:?}", out.x);
+        // Once feasible, the history never goes back.
+        let first = out.history.iter().position(|h| h.best.is_feasible()).unwrap();
+        assert!(out.history[first..].iter().all(|h| h.best.is_feasible()));
+    }
+
+    #[test]
+    fn violation_decreases_from_an_all_infeasible_swarm() {
+        // Bounds far from feasibility: the best violation must go down monotonically.
+        let f = |x: &[f64]| scored(x[0], (10.0 - x[0] - x[1]).max(0.0));
+        let out = run(&f, 0.0, 3.0, 2, 6, 50);
+        let v: Vec<f64> = out.history.iter().map(|h| h.best.violation).collect();
+        assert!(v.windows(2).all(|w| w[1] <= w[0]));
+        assert!(v[v.len() - 1] < v[0]);
+        assert!(
+            (v[v.len() - 1] - 4.0).abs() < 1e-9,
+            "best reachable violation is 10 − 3 − 3"
+        );
+    }
+
+    #[test]
+    fn same_seed_gives_identical_results_on_one_and_two_threads() {
+        let f = |x: &[f64]| {
+            let c = 40.0
+                + x.iter()
+                    .map(|v| v * v - 10.0 * (2.0 * std::f64::consts::PI * v).cos())
+                    .sum::<f64>();
+            scored(c, (x[0] - 3.0).max(0.0))
+        };
+        let on = |threads: usize| {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            pool.install(|| run(&f, -5.12, 5.12, 4, 42, 60))
+        };
+        let (mut a, mut b) = (on(1), on(2));
+        (a.wall_time, b.wall_time) = (0.0, 0.0);
+        assert!(a == b, "results differ between 1 and 2 threads");
+        let c = run(&f, -5.12, 5.12, 4, 43, 60);
+        assert_ne!(a.x, c.x, "another seed gives another swarm");
+    }
+
+    #[test]
+    fn progress_can_stop_the_run() {
+        let f = |x: &[f64]| scored(x[0] * x[0], 0.0);
+        let bounds = Bounds::new(vec![-1.0], vec![1.0]).unwrap();
+        let mut calls = 0;
+        let out = minimize(&f, bounds, PsoSettings::default(), &mut |p| {
+            calls += 1;
+            p.iteration < 3
+        });
+        assert_eq!(out, Err(Error::Interrupted));
+        assert_eq!(calls, 3);
+    }
+
+    #[test]
+    fn invalid_settings_and_bounds_are_refused() {
+        assert!(Bounds::new(vec![1.0], vec![1.0]).is_err());
+        assert!(Bounds::new(vec![0.0, f64::NAN], vec![1.0, 2.0]).is_err());
+        assert!(Bounds::new(vec![], vec![]).is_err());
+        let bounds = Bounds::new(vec![0.0], vec![1.0]).unwrap();
+        for s in [
+            PsoSettings {
+                particles: 0,
+                ..PsoSettings::default()
+            },
+            PsoSettings {
+                iterations: 0,
+                ..PsoSettings::default()
+            },
+        ] {
+            assert!(matches!(Swarm::new(bounds.clone(), s), Err(Error::Config(_))));
+        }
+    }
+}

@@ -1,0 +1,277 @@
+//! The RoboWalk design and its derived geometry and mass model (MODEL.md §5).
+//!
+//! Each robot leg is a two-link chain from the rail-arc centre **O** (pelvis-fixed) to
+//! the robot ankle **E** (shoe-fixed). Design parameters, the same for both legs:
+//! `L = |O K|` (K the robot knee), `r = |K E|` (lower link), `R` the rail-arc radius,
+//! `θopt` the angle at O between the ray O→K and the ray O→B₁ to the first bearing.
+//! The second bearing is a further `θR` (fixed, 30°) behind. Both bearings lie on
+//! the arc, so by the law of cosines (paper Eqs. 29–30)
+//! `LL₁ = |K B₁| = √(L² + R² − 2 L R cos θopt)`, `LL₂ = √(L² + R² − 2 L R cos(θopt + θR))`.
+//!
+//! Mass model (paper Table 1): the upper link (m₁ = 3 kg) is two slender rods K→B₁ and
+//! K→B₂ sharing the mass in proportion to length; the lower link (m₂ = 1 kg) is a
+//! uniform rod K→E. So `R` and `θopt` reach the dynamics only through the upper link's
+//! COM and inertia — a property of the model, not a bug.
+
+use crate::error::{Error, Result};
+use crate::spatial::Vec2;
+
+/// Settings of the device that the optimizer does not change.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DeviceSettings {
+    /// Angle at O between the two bearings (rad; default 30°).
+    pub theta_r: f64,
+    /// Upper-link mass (kg; default 3).
+    pub m1: f64,
+    /// Lower-link mass (kg; default 1).
+    pub m2: f64,
+}
+
+impl Default for DeviceSettings {
+    fn default() -> Self {
+        DeviceSettings {
+            theta_r: 30f64.to_radians(),
+            m1: 3.0,
+            m2: 1.0,
+        }
+    }
+}
+
+impl DeviceSettings {
+    pub fn validate(&self) -> Result<()> {
+        if !(self.theta_r > 0.0 && self.theta_r < std::f64::consts::PI) {
+            return Err(Error::Config(format!(
+                "theta_R = {}° must lie in (0°, 180°)",
+                self.theta_r.to_degrees()
+            )));
+        }
+        for (name, m) in [("m1", self.m1), ("m2", self.m2)] {
+            if !(m >= 0.0 && m.is_finite()) {
+                return Err(Error::Config(format!("{name} = {m} kg must be finite and ≥ 0")));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// One design: the paper's four parameters, plus the optional attachment offsets of
+/// MODEL.md §12 (zero = the default attachment points).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Design {
+    /// `L` (m).
+    pub l: f64,
+    /// `r` (m).
+    pub r: f64,
+    /// `R` (m).
+    pub big_r: f64,
+    /// `θopt` (rad).
+    pub theta_opt: f64,
+    /// Offset of O from its default, pelvis frame (m).
+    pub o_offset: Vec2,
+    /// Offset of E from its default along each foot's x axis (m).
+    pub e_offset: f64,
+}
+
+impl Design {
+    /// The paper's "intuitive" design before optimization: L 0.55, r 0.55, R 0.20, θopt 30°.
+    pub fn intuitive() -> Design {
+        Design::new(0.55, 0.55, 0.20, 30f64.to_radians())
+    }
+
+    pub fn new(l: f64, r: f64, big_r: f64, theta_opt: f64) -> Design {
+        Design {
+            l,
+            r,
+            big_r,
+            theta_opt,
+            o_offset: Vec2::ZERO,
+            e_offset: 0.0,
+        }
+    }
+
+    /// From a design vector `[L, r, R, θopt]` or `[L, r, R, θopt, O dx, O dy, E dx]`.
+    pub fn from_vector(x: &[f64]) -> Result<Design> {
+        match x.len() {
+            4 => Ok(Design::new(x[0], x[1], x[2], x[3])),
+            7 => Ok(Design {
+                o_offset: Vec2::new(x[4], x[5]),
+                e_offset: x[6],
+                ..Design::new(x[0], x[1], x[2], x[3])
+            }),
+            n => Err(Error::Config(format!(
+                "a design vector has 4 entries [L, r, R, theta_opt] or 7 (with O dx, O dy, E dx), got {n}"
+            ))),
+        }
+    }
+
+    /// `true` when the attachment points are moved from their defaults.
+    #[inline]
+    pub fn has_offsets(&self) -> bool {
+        self.o_offset != Vec2::ZERO || self.e_offset != 0.0
+    }
+
+    /// Checks the lengths are positive and everything is finite.
+    pub fn validate(&self) -> Result<()> {
+        let all = [
+            self.l,
+            self.r,
+            self.big_r,
+            self.theta_opt,
+            self.o_offset.x,
+            self.o_offset.y,
+            self.e_offset,
+        ];
+        if all.iter().any(|v| !v.is_finite()) {
+            return Err(Error::Config(format!("design has a non-finite value: {self:?}")));
+        }
+        for (name, v) in [("L", self.l), ("r", self.r), ("R", self.big_r)] {
+            if v <= 0.0 {
+                return Err(Error::Config(format!("design {name} = {v} m must be positive")));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Everything per design that the per-sample equations need, computed once.
+///
+/// Upper-link quantities are in the link's own basis `(e₁, e₁')`, with `e₁ = u(θ₁)`
+/// the unit vector O→K and `e₁' = ẑ × e₁`: a bearing at angle `θ₁ − φ` sits at
+/// `R (cos φ, −sin φ)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LegGeometry {
+    pub l: f64,
+    pub r: f64,
+    pub big_r: f64,
+    pub ll1: f64,
+    pub ll2: f64,
+    /// Upper-link COM relative to O in `(e₁, e₁')` coordinates (m).
+    pub g1: Vec2,
+    /// Upper-link moment of inertia about its COM (kg·m²).
+    pub i1: f64,
+    /// Lower-link moment of inertia about its COM (kg·m², `m₂ r²/12`).
+    pub i2: f64,
+    pub m1: f64,
+    pub m2: f64,
+    /// Bearing directions from O in `(e₁, e₁')` coordinates (unit vectors).
+    pub bearing1: Vec2,
+    pub bearing2: Vec2,
+}
+
+impl LegGeometry {
+    pub fn new(design: &Design, device: &DeviceSettings) -> LegGeometry {
+        let (l, r, big_r) = (design.l, design.r, design.big_r);
+        let bearing = |phi: f64| Vec2::new(phi.cos(), -phi.sin());
+        let bearing1 = bearing(design.theta_opt);
+        let bearing2 = bearing(design.theta_opt + device.theta_r);
+        let k = Vec2::new(l, 0.0);
+        let b1 = bearing1 * big_r;
+        let b2 = bearing2 * big_r;
+        let ll1 = (l * l + big_r * big_r - 2.0 * l * big_r * design.theta_opt.cos()).sqrt();
+        let ll2 =
+            (l * l + big_r * big_r - 2.0 * l * big_r * (design.theta_opt + device.theta_r).cos()).sqrt();
+        let (g1, i1) = two_rod_inertia(device.m1, [(k, b1, ll1), (k, b2, ll2)]);
+        LegGeometry {
+            l,
+            r,
+            big_r,
+            ll1,
+            ll2,
+            g1,
+            i1,
+            i2: device.m2 * r * r / 12.0,
+            m1: device.m1,
+            m2: device.m2,
+            bearing1,
+            bearing2,
+        }
+    }
+}
+
+/// COM and moment of inertia about it of `mass` shared by slender rods (end points and
+/// lengths given) in proportion to their lengths.
+fn two_rod_inertia(mass: f64, rods: [(Vec2, Vec2, f64); 2]) -> (Vec2, f64) {
+    let total: f64 = rods.iter().map(|r| r.2).sum();
+    if total <= 0.0 {
+        return (rods[0].0, 0.0);
+    }
+    let com = rods.iter().fold(Vec2::ZERO, |s, (a, b, len)| {
+        s + (*a + *b) * (0.5 * mass * len / total)
+    });
+    let com = com * (1.0 / mass.max(f64::MIN_POSITIVE));
+    let inertia = rods
+        .iter()
+        .map(|(a, b, len)| {
+            let m = mass * len / total;
+            let mid = (*a + *b) * 0.5;
+            m * (len * len / 12.0 + (mid - com).norm_squared())
+        })
+        .sum();
+    (com, inertia)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn deg(d: f64) -> f64 {
+        d.to_radians()
+    }
+
+    #[test]
+    fn ll1_ll2_reproduce_the_papers_tables_to_their_rounding() {
+        let device = DeviceSettings::default();
+        // Table 5 (HMIL): L 0.44, R 0.30, θopt 34° → LL₁ 0.26, LL₂ 0.40 (0.254, 0.41 exact).
+        let g = LegGeometry::new(&Design::new(0.44, 0.46, 0.30, deg(34.0)), &device);
+        assert!((g.ll1 - 0.254).abs() < 5e-4 && (g.ll1 - 0.26).abs() <= 0.0075);
+        assert!((g.ll2 - 0.41).abs() < 5e-3 && (g.ll2 - 0.40).abs() <= 0.0125);
+        // Table 4 (whole gait): L 0.30, R 0.32, θopt 20° → LL₁ 0.11, LL₂ 0.26.
+        let g = LegGeometry::new(&Design::new(0.30, 0.71, 0.32, deg(20.0)), &device);
+        assert!((g.ll1 - 0.109).abs() < 5e-4 && (g.ll1 - 0.11).abs() <= 0.005);
+        assert!((g.ll2 - 0.263).abs() < 5e-4 && (g.ll2 - 0.26).abs() <= 0.005);
+        // Table 3 (per sample): L 0.45, R 0.51, θopt 28.4° → LL₁ 0.24, LL₂ 0.47.
+        let g = LegGeometry::new(&Design::new(0.45, 0.45, 0.51, deg(28.4)), &device);
+        assert!((g.ll1 - 0.24).abs() <= 0.005);
+        assert!((g.ll2 - 0.47).abs() <= 0.01);
+    }
+
+    #[test]
+    fn law_of_sines_holds_in_both_bearing_triangles() {
+        // Paper Eqs. 29–30: sin θopt / LL₁ = sin θ_LL1 / R, θ_LL1 the angle at K.
+        let device = DeviceSettings::default();
+        for &(l, big_r, t) in &[(0.44, 0.30, 34.0), (0.3, 0.32, 20.0), (0.6, 0.5, 12.0)] {
+            let d = Design::new(l, 0.5, big_r, deg(t));
+            let g = LegGeometry::new(&d, &device);
+            let k = Vec2::new(l, 0.0);
+            for (b, ll, angle) in [
+                (g.bearing1, g.ll1, d.theta_opt),
+                (g.bearing2, g.ll2, d.theta_opt + device.theta_r),
+            ] {
+                let bk = b * big_r - k;
+                let ko = -k;
+                let angle_at_k = (bk.cross(ko).abs()).atan2(bk.dot(ko));
+                assert!((angle.sin() / ll - angle_at_k.sin() / big_r).abs() < 1e-12);
+                assert!(((b * big_r - k).norm() - ll).abs() < 1e-12);
+            }
+        }
+    }
+
+    #[test]
+    fn upper_link_inertia_equals_summed_rod_inertias() {
+        // About any point P: I_P = Σ m_i (ℓ_i²/12 + |mid_i − P|²); check at O against the
+        // parallel-axis form I_G + m |G − O|².
+        let device = DeviceSettings::default();
+        let d = Design::new(0.5, 0.5, 0.25, deg(25.0));
+        let g = LegGeometry::new(&d, &device);
+        let k = Vec2::new(d.l, 0.0);
+        let total = g.ll1 + g.ll2;
+        let about_o: f64 = [(g.bearing1, g.ll1), (g.bearing2, g.ll2)]
+            .iter()
+            .map(|(b, ll)| {
+                let m = device.m1 * ll / total;
+                m * (ll * ll / 12.0 + ((k + *b * d.big_r) * 0.5).norm_squared())
+            })
+            .sum();
+        assert!((about_o - (g.i1 + device.m1 * g.g1.norm_squared())).abs() < 1e-12);
+    }
+}

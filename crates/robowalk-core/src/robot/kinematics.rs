@@ -1,0 +1,173 @@
+//! RoboWalk leg kinematics (MODEL.md §6, paper Eqs. 2–6), without trigonometry.
+//!
+//! With `d = E − O`, `P = |d|`, the knee K is the intersection of the circles
+//! `|K − O| = L` and `|E − K| = r` on the side *forward* of the O–E line (the paper's
+//! branch `θ₁ = θa + θb`): `K = O + (a d + h ẑ×d)/P`, `a = (L² − r² + P²)/(2P)`,
+//! `h = √(L² − a²)`. The link unit vectors are `e₁ = u(θ₁) = (K − O)/L` and
+//! `e₂ = u(θ₁ + θ₂) = (E − K)/r`; `cos θ₂ = e₁·e₂`, `sin θ₂ = e₁ × e₂ ≤ 0`.
+//! Reachable only if `|L − r| ≤ P ≤ L + r`.
+//!
+//! Rates: `Ė − Ȯ = L θ̇₁ e₁' + r θ̇₁₂ e₂'` (`θ₁₂ = θ₁ + θ₂`, `e' = ẑ × e`); dotting with
+//! `e₂` and `e₁` (`e₁'·e₂ = e₁ × e₂ = sin θ₂`) gives `θ̇₁ = (w·e₂)/(L sin θ₂)`,
+//! `θ̇₁₂ = −(w·e₁)/(r sin θ₂)`. This is `Θ̇ = J⁻¹ (Ė − Ȯ)`. Accelerations solve the same
+//! system with `w = Ë − Ö + L θ̇₁² e₁ + r θ̇₁₂² e₂` (that is `(Ë − Ö) − J̇ Θ̇`).
+
+use crate::human::PointKinematics;
+use crate::spatial::Vec2;
+
+/// One leg's configuration and rates at one sample.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct LegKinematics {
+    /// Unit vector O→K (`u(θ₁)`).
+    pub e1: Vec2,
+    /// Unit vector K→E (`u(θ₁ + θ₂)`).
+    pub e2: Vec2,
+    /// `sin θ₂ = e₁ × e₂` (≤ 0 on the knee-forward branch).
+    pub sin_theta2: f64,
+    /// `cos θ₂ = e₁ · e₂`.
+    pub cos_theta2: f64,
+    /// `θ̇₁`, `θ̇₁ + θ̇₂` (rad/s).
+    pub w1: f64,
+    pub w12: f64,
+    /// `θ̈₁`, `θ̈₁ + θ̈₂` (rad/s²).
+    pub a1: f64,
+    pub a12: f64,
+}
+
+impl LegKinematics {
+    /// θ₁ (rad), from the downward vertical.
+    pub fn theta1(&self) -> f64 {
+        self.e1.x.atan2(-self.e1.y)
+    }
+
+    /// θ₂ (rad), ≤ 0.
+    pub fn theta2(&self) -> f64 {
+        self.sin_theta2.atan2(self.cos_theta2)
+    }
+
+    /// The motor speed θ̇₂ (rad/s).
+    pub fn theta2_rate(&self) -> f64 {
+        self.w12 - self.w1
+    }
+
+    /// θ̈₂ (rad/s²).
+    pub fn theta2_accel(&self) -> f64 {
+        self.a12 - self.a1
+    }
+}
+
+/// How far a leg is from reaching E (m): 0 when `|L − r| ≤ P ≤ L + r`.
+#[inline]
+pub fn reach_shortfall(l: f64, r: f64, p: f64) -> f64 {
+    if p > l + r {
+        p - (l + r)
+    } else if p < (l - r).abs() {
+        (l - r).abs() - p
+    } else {
+        0.0
+    }
+}
+
+/// Inverse kinematics and rates of a leg between O and E; `None` when E is out of reach.
+#[inline]
+pub fn leg_kinematics(l: f64, r: f64, o: &PointKinematics, e: &PointKinematics) -> Option<LegKinematics> {
+    let d = e.pos - o.pos;
+    let p2 = d.norm_squared();
+    let p = p2.sqrt();
+    if reach_shortfall(l, r, p) > 0.0 || p == 0.0 {
+        return None;
+    }
+    let inv_p = 1.0 / p;
+    let a = (l * l - r * r + p2) * 0.5 * inv_p;
+    let h = (l * l - a * a).max(0.0).sqrt();
+    let k_rel = (d * a + d.perp() * h) * inv_p;
+    let e1 = k_rel * (1.0 / l);
+    let e2 = (d - k_rel) * (1.0 / r);
+    let sin_theta2 = e1.cross(e2);
+    let cos_theta2 = e1.dot(e2);
+    let (inv_l_s, inv_r_s) = (1.0 / (l * sin_theta2), 1.0 / (r * sin_theta2));
+    let w = e.vel - o.vel;
+    let w1 = w.dot(e2) * inv_l_s;
+    let w12 = -w.dot(e1) * inv_r_s;
+    let z = e.acc - o.acc + e1 * (l * w1 * w1) + e2 * (r * w12 * w12);
+    Some(LegKinematics {
+        e1,
+        e2,
+        sin_theta2,
+        cos_theta2,
+        w1,
+        w12,
+        a1: z.dot(e2) * inv_l_s,
+        a12: -z.dot(e1) * inv_r_s,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::spatial::u;
+
+    /// A smooth synthetic O, E trajectory (pelvis bobbing, foot swinging), with derivatives.
+    fn o_e(t: f64) -> (PointKinematics, PointKinematics) {
+        let (s, c) = (3.0 * t).sin_cos();
+        let o = PointKinematics {
+            pos: Vec2::new(0.4 * t, 1.0 + 0.03 * s),
+            vel: Vec2::new(0.4, 0.09 * c),
+            acc: Vec2::new(0.0, -0.27 * s),
+        };
+        let (s2, c2) = (2.0 * t + 0.5).sin_cos();
+        let e = PointKinematics {
+            pos: Vec2::new(0.4 * t + 0.3 * s2, 0.1 + 0.05 * c2),
+            vel: Vec2::new(0.4 + 0.6 * c2, -0.1 * s2),
+            acc: Vec2::new(-1.2 * s2, -0.2 * c2),
+        };
+        (o, e)
+    }
+
+    #[test]
+    fn ik_closes_the_chain_on_the_knee_forward_branch() {
+        // Paper Eqs. 27–28: O + L u(θ₁) + r u(θ₁ + θ₂) = E, with θ₁ = θa + θb (Eqs. 2–4).
+        let (l, r) = (0.55, 0.5);
+        for i in 0..50 {
+            let (o, e) = o_e(0.05 * i as f64);
+            let k = leg_kinematics(l, r, &o, &e).unwrap();
+            let (t1, t2) = (k.theta1(), k.theta2());
+            let closed = o.pos + u(t1) * l + u(t1 + t2) * r;
+            assert!((closed - e.pos).norm() < 1e-12);
+            let d = e.pos - o.pos;
+            let p = d.norm();
+            let theta_a = d.x.atan2(-d.y);
+            let theta_b = ((l * l + p * p - r * r) / (2.0 * l * p)).acos();
+            assert!((t1 - (theta_a + theta_b)).abs() < 1e-12);
+            assert!((t2 + ((p * p - l * l - r * r) / (2.0 * l * r)).acos()).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn rates_match_finite_differences_of_the_ik() {
+        let (l, r, h) = (0.6, 0.45, 1e-5);
+        for i in 0..20 {
+            let t = 0.1 * i as f64;
+            let at = |t: f64| {
+                let (o, e) = o_e(t);
+                leg_kinematics(l, r, &o, &e).unwrap()
+            };
+            let (m, c, p) = (at(t - h), at(t), at(t + h));
+            let fd = |f: fn(&LegKinematics) -> f64| (f(&p) - f(&m)) / (2.0 * h);
+            assert!((fd(|k| k.theta1()) - c.w1).abs() < 1e-7);
+            assert!((fd(|k| k.theta1() + k.theta2()) - c.w12).abs() < 1e-7);
+            assert!((fd(|k| k.w1) - c.a1).abs() < 1e-6);
+            assert!((fd(|k| k.w12) - c.a12).abs() < 1e-6);
+        }
+    }
+
+    #[test]
+    fn out_of_reach_is_reported() {
+        let (o, e) = o_e(0.0);
+        let p = (e.pos - o.pos).norm();
+        assert!(leg_kinematics(0.3, 0.3, &o, &e).is_none());
+        assert!((reach_shortfall(0.3, 0.3, p) - (p - 0.6)).abs() < 1e-15);
+        assert!((reach_shortfall(2.0, 0.3, p) - (1.7 - p)).abs() < 1e-15);
+        assert_eq!(reach_shortfall(0.6, 0.6, p), 0.0);
+    }
+}

@@ -1,0 +1,341 @@
+//! The paper's three design-optimization strategies (MODEL.md §11, paper §4), on the
+//! fast path of [`augmented`](crate::augmented).
+//!
+//! 1. **Per sample**: a PSO on J₁ at each window sample in turn, for a few iterations
+//!    each, the swarm carried from one sample to the next with its personal bests
+//!    re-scored on the new sample. Gives one optimum per sample, their mean, and a
+//!    representative: the per-sample optimum best over the whole window by Deb's rules
+//!    on (violation, J₂).
+//! 2. **Whole gait**: one PSO on J₂ over the window.
+//! 3. **Human model in the loop (HMIL)**: one PSO on J₃ over the window.
+
+use std::time::Instant;
+
+use crate::augmented::{Precompute, SampleContext};
+use crate::cost::{evaluate, CostSpec, Evaluation, Objective};
+use crate::error::{Error, Result};
+use crate::pso::{minimize, Bounds, HistoryEntry, Progress, PsoSettings, StopReason, Swarm};
+use crate::robot::Design;
+
+/// Which strategy to run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Strategy {
+    /// Strategy 1, with this many PSO iterations per sample.
+    PerSample { iterations_per_sample: usize },
+    /// Strategy 2 (J₂).
+    WholeGait,
+    /// Strategy 3 (J₃).
+    Hmil,
+}
+
+impl Strategy {
+    /// The cost a strategy minimizes.
+    pub fn objective(self) -> Objective {
+        match self {
+            Strategy::Hmil => Objective::HumanInTheLoop,
+            _ => Objective::ForceAndTorque,
+        }
+    }
+}
+
+/// Strategy 1's extra outputs.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PerSampleOutcome {
+    /// The optimum found at each window sample, scored by J₁ at that sample.
+    pub optima: Vec<(Evaluation, Vec<f64>)>,
+    /// The mean of the optima, scored by J₂ over the window.
+    pub mean: (Evaluation, Vec<f64>),
+    /// Index (into `optima`) of the representative set, and its J₂ score.
+    pub representative: usize,
+    pub representative_eval: Evaluation,
+    /// Standard deviation of each design variable over the optima.
+    pub spread: Vec<f64>,
+}
+
+/// What every strategy returns.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StrategyResult {
+    /// The chosen design vector (design units; θopt in rad).
+    pub x: Vec<f64>,
+    /// Its score on the strategy's window cost (J₂ for strategies 1 and 2, J₃ for HMIL).
+    pub best: Evaluation,
+    /// Best so far after each iteration (strategy 1: each iteration at each sample).
+    pub history: Vec<HistoryEntry>,
+    pub evaluations: usize,
+    pub iterations: usize,
+    pub stop: StopReason,
+    /// Seconds.
+    pub wall_time: f64,
+    pub per_sample: Option<PerSampleOutcome>,
+}
+
+/// Scores design vectors over `window` with `spec` (an invalid vector scores worst).
+pub fn objective<'a>(
+    pre: &'a Precompute,
+    window: &'a [SampleContext],
+    spec: &'a CostSpec,
+) -> impl Fn(&[f64]) -> Evaluation + Sync + 'a {
+    move |x: &[f64]| match Design::from_vector(x) {
+        Ok(d) => evaluate(pre, window, &d, spec),
+        Err(_) => Evaluation::WORST,
+    }
+}
+
+/// Runs `strategy` on the window samples `window` (indices into `pre.samples`).
+/// `spec.objective` is set from the strategy; `progress` may stop the run.
+pub fn run(
+    pre: &Precompute,
+    window: &[usize],
+    strategy: Strategy,
+    mut spec: CostSpec,
+    bounds: Bounds,
+    settings: PsoSettings,
+    progress: &mut dyn FnMut(&Progress) -> bool,
+) -> Result<StrategyResult> {
+    spec.objective = strategy.objective();
+    spec.validate()?;
+    if bounds.dim() != 4 && bounds.dim() != 7 {
+        return Err(Error::Config(format!(
+            "design bounds need 4 variables (L, r, R, theta_opt) or 7 (+ O dx, O dy, E dx), got {}",
+            bounds.dim()
+        )));
+    }
+    let samples = window_samples(pre, window)?;
+    match strategy {
+        Strategy::PerSample {
+            iterations_per_sample,
+        } => per_sample(
+            pre,
+            &samples,
+            spec,
+            bounds,
+            settings,
+            iterations_per_sample,
+            progress,
+        ),
+        _ => {
+            let f = objective(pre, &samples, &spec);
+            let out = minimize(&f, bounds, settings, progress)?;
+            Ok(StrategyResult {
+                x: out.x,
+                best: out.best,
+                history: out.history,
+                evaluations: out.evaluations,
+                iterations: out.iterations,
+                stop: out.stop,
+                wall_time: out.wall_time,
+                per_sample: None,
+            })
+        }
+    }
+}
+
+/// Copies the window's samples contiguously (cache-friendly for the hot loop).
+pub fn window_samples(pre: &Precompute, window: &[usize]) -> Result<Vec<SampleContext>> {
+    if window.is_empty() {
+        return Err(Error::Config("the optimization window has no samples".into()));
+    }
+    window
+        .iter()
+        .map(|&k| {
+            pre.samples.get(k).cloned().ok_or_else(|| {
+                Error::Config(format!(
+                    "window sample {k} is out of range (trial has {} samples)",
+                    pre.samples.len()
+                ))
+            })
+        })
+        .collect()
+}
+
+fn per_sample(
+    pre: &Precompute,
+    samples: &[SampleContext],
+    spec: CostSpec,
+    bounds: Bounds,
+    settings: PsoSettings,
+    iterations_per_sample: usize,
+    progress: &mut dyn FnMut(&Progress) -> bool,
+) -> Result<StrategyResult> {
+    if iterations_per_sample < 1 {
+        return Err(Error::Config("iterations_per_sample must be ≥ 1".into()));
+    }
+    let start = Instant::now();
+    let mut swarm = Swarm::new(bounds, settings)?;
+    let total = samples.len() * iterations_per_sample;
+    let mut history = Vec::with_capacity(total + samples.len());
+    let mut optima = Vec::with_capacity(samples.len());
+    let mut done = 0;
+    for k in 0..samples.len() {
+        let f = objective(pre, &samples[k..k + 1], &spec);
+        if k == 0 {
+            swarm.evaluate(&f);
+        } else {
+            swarm.reevaluate_personal_bests(&f);
+        }
+        for _ in 0..iterations_per_sample {
+            swarm.step(&f);
+            done += 1;
+            history.push(swarm.history_entry());
+            let info = Progress {
+                iteration: done,
+                iterations: total,
+                best: swarm.best().0,
+                evaluations: swarm.evaluations,
+            };
+            if !progress(&info) {
+                return Err(Error::Interrupted);
+            }
+        }
+        optima.push(swarm.best());
+    }
+    let whole = objective(pre, samples, &spec);
+    let scored: Vec<Evaluation> = optima.iter().map(|(_, x)| whole(x)).collect();
+    let representative = (0..scored.len())
+        .reduce(|best, i| {
+            if scored[i].better_than(&scored[best]) {
+                i
+            } else {
+                best
+            }
+        })
+        .expect("window is not empty");
+    let mean_x = mean(optima.iter().map(|(_, x)| x.as_slice()));
+    let outcome = PerSampleOutcome {
+        mean: (whole(&mean_x), mean_x.clone()),
+        spread: spread(optima.iter().map(|(_, x)| x.as_slice()), &mean_x),
+        representative,
+        representative_eval: scored[representative],
+        optima,
+    };
+    Ok(StrategyResult {
+        x: outcome.optima[representative].1.clone(),
+        best: scored[representative],
+        history,
+        evaluations: swarm.evaluations + scored.len() + 1,
+        iterations: done,
+        stop: StopReason::Iterations,
+        wall_time: start.elapsed().as_secs_f64(),
+        per_sample: Some(outcome),
+    })
+}
+
+fn mean<'a>(rows: impl Iterator<Item = &'a [f64]> + Clone) -> Vec<f64> {
+    let n = rows.clone().count() as f64;
+    let dim = rows.clone().next().map_or(0, |r| r.len());
+    (0..dim)
+        .map(|d| rows.clone().map(|r| r[d]).sum::<f64>() / n)
+        .collect()
+}
+
+fn spread<'a>(rows: impl Iterator<Item = &'a [f64]> + Clone, mean: &[f64]) -> Vec<f64> {
+    let n = rows.clone().count() as f64;
+    (0..mean.len())
+        .map(|d| (rows.clone().map(|r| (r[d] - mean[d]).powi(2)).sum::<f64>() / n).sqrt())
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::augmented::tests::{attachment, synthetic_states};
+    use crate::augmented::{AugmentedSettings, Phase};
+    use crate::human::batch::States;
+    use crate::human::test_models::gait_like;
+
+    fn setup() -> Precompute {
+        let model = gait_like();
+        let s = synthetic_states(24);
+        let states = States::new(&model, &s.0, &s.1, &s.2).unwrap();
+        Precompute::new(
+            &model,
+            &states,
+            &[Phase::SspL; 24],
+            attachment(&model),
+            AugmentedSettings::default(),
+        )
+        .unwrap()
+    }
+
+    fn default_bounds() -> Bounds {
+        Bounds::new(
+            vec![0.25, 0.25, 0.15, 10f64.to_radians()],
+            vec![0.65, 0.75, 0.55, 50f64.to_radians()],
+        )
+        .unwrap()
+    }
+
+    fn settings() -> PsoSettings {
+        PsoSettings {
+            particles: 60,
+            iterations: 30,
+            seed: 7,
+            ..PsoSettings::default()
+        }
+    }
+
+    #[test]
+    fn per_sample_returns_one_optimum_per_window_sample() {
+        let pre = setup();
+        let window: Vec<usize> = (0..12).collect();
+        let strategy = Strategy::PerSample {
+            iterations_per_sample: 5,
+        };
+        let spec = CostSpec::new(Objective::ForceAndTorque);
+        let out = run(
+            &pre,
+            &window,
+            strategy,
+            spec,
+            default_bounds(),
+            settings(),
+            &mut |_| true,
+        )
+        .unwrap();
+        let ps = out.per_sample.unwrap();
+        assert_eq!(ps.optima.len(), 12);
+        assert_eq!(out.history.len(), 12 * 5);
+        assert_eq!(out.x, ps.optima[ps.representative].1);
+        // The representative is the best optimum on the whole window.
+        let samples = window_samples(&pre, &window).unwrap();
+        let whole = objective(&pre, &samples, &spec);
+        assert!(ps.optima.iter().all(|(_, x)| !whole(x).better_than(&out.best)));
+    }
+
+    #[test]
+    fn hmil_and_whole_gait_improve_on_their_initial_swarm() {
+        let pre = setup();
+        let window: Vec<usize> = (0..24).collect();
+        for strategy in [Strategy::WholeGait, Strategy::Hmil] {
+            let out = run(
+                &pre,
+                &window,
+                strategy,
+                CostSpec::new(strategy.objective()),
+                default_bounds(),
+                settings(),
+                &mut |_| true,
+            )
+            .unwrap();
+            let first = out.history[0].best;
+            assert!(out.best.better_than(&first) || out.best == first);
+            assert!(out.best.is_feasible(), "{strategy:?}: {:?}", out.best);
+            assert_eq!(out.evaluations, 60 * 31);
+        }
+    }
+
+    #[test]
+    fn an_empty_window_is_refused() {
+        let pre = setup();
+        let err = run(
+            &pre,
+            &[],
+            Strategy::Hmil,
+            CostSpec::new(Objective::HumanInTheLoop),
+            default_bounds(),
+            settings(),
+            &mut |_| true,
+        );
+        assert!(matches!(err, Err(Error::Config(_))));
+    }
+}
