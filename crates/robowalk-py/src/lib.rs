@@ -1,0 +1,18 @@
+//! `robowalk._core`: the thin PyO3 layer over `robowalk-core`. It converts arrays and
+//! dicts, releases the GIL around the core's work, and maps errors to the package's
+//! exception classes; all the physics lives in the core crate.
+
+use pyo3::prelude::*;
+
+mod convert;
+mod model;
+mod problem;
+
+#[pymodule]
+fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<model::Model>()?;
+    m.add_class::<problem::Problem>()?;
+    m.add_function(wrap_pyfunction!(model::point_force_wrench, m)?)?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    Ok(())
+}

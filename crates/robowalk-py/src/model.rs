@@ -1,0 +1,553 @@
+//! `_core.Model`: a built human model and its batched algorithms.
+
+use numpy::{PyReadonlyArrayDyn, PyUntypedArrayMethods};
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use robowalk_core::human::batch::{self, States};
+use robowalk_core::human::contact::{solve_double_support, solve_single_support_full, ContactPoint};
+use robowalk_core::human::kinematics::{point_jacobian, update_poses};
+use robowalk_core::human::model::{BodySpec, FrameSpec, JointSpec, JointSpecKind, ModelSpec};
+use robowalk_core::human::newton_euler::newton_euler;
+use robowalk_core::human::{crba, Data, ExternalForces, HumanModel};
+use robowalk_core::spatial::{Force, Vec2};
+use robowalk_core::Error;
+
+use crate::convert::{array, expect_shape, field, flat, package_error, run_detached};
+
+/// A planar human model built from a canonical spec dict (see `robowalk.model_spec`).
+#[pyclass(module = "robowalk._core", frozen)]
+pub struct Model {
+    pub inner: HumanModel,
+}
+
+fn parse_spec(py: Python<'_>, d: &Bound<'_, PyDict>) -> PyResult<ModelSpec> {
+    let list = |key: &str| -> PyResult<Vec<Bound<'_, PyDict>>> {
+        let items: Vec<Bound<'_, PyAny>> = field(py, d, key, "model")?;
+        items
+            .into_iter()
+            .map(|i| i.cast_into::<PyDict>().map_err(PyErr::from))
+            .collect()
+    };
+    let bodies = list("bodies")?
+        .iter()
+        .enumerate()
+        .map(|(i, b)| {
+            let ctx = format!("bodies[{i}]");
+            Ok(BodySpec {
+                name: field(py, b, "name", &ctx)?,
+                mass: field(py, b, "mass", &ctx)?,
+                com: field(py, b, "com", &ctx)?,
+                izz: field(py, b, "izz", &ctx)?,
+            })
+        })
+        .collect::<PyResult<Vec<_>>>()?;
+    let joints = list("joints")?
+        .iter()
+        .enumerate()
+        .map(|(i, j)| parse_joint(py, j, &format!("joints[{i}]")))
+        .collect::<PyResult<Vec<_>>>()?;
+    let frames = list("frames")?
+        .iter()
+        .enumerate()
+        .map(|(i, f)| {
+            let ctx = format!("frames[{i}]");
+            Ok(FrameSpec {
+                name: field(py, f, "name", &ctx)?,
+                body: field(py, f, "body", &ctx)?,
+                x: field(py, f, "x", &ctx)?,
+                y: field(py, f, "y", &ctx)?,
+                angle: field(py, f, "angle", &ctx)?,
+            })
+        })
+        .collect::<PyResult<Vec<_>>>()?;
+    Ok(ModelSpec {
+        name: field(py, d, "name", "model")?,
+        gravity: field(py, d, "gravity", "model")?,
+        coordinates: field(py, d, "coordinates", "model")?,
+        bodies,
+        joints,
+        frames,
+    })
+}
+
+fn parse_joint(py: Python<'_>, j: &Bound<'_, PyDict>, ctx: &str) -> PyResult<JointSpec> {
+    let kind: String = field(py, j, "kind", ctx)?;
+    let coords: Vec<String> = field(py, j, "coordinates", ctx)?;
+    let kind = match (kind.as_str(), coords.as_slice()) {
+        ("revolute", [c]) => JointSpecKind::Revolute { coordinate: c.clone() },
+        ("planar", [r, x, y]) => JointSpecKind::Planar {
+            rotation: r.clone(),
+            tx: x.clone(),
+            ty: y.clone(),
+        },
+        _ => {
+            return Err(package_error(
+                py,
+                "ModelError",
+                format!("{ctx}: kind '{kind}' with coordinates {coords:?}: expected 'revolute' with 1 or 'planar' with 3"),
+            ))
+        }
+    };
+    let parent: i64 = field(py, j, "parent", ctx)?;
+    Ok(JointSpec {
+        name: field(py, j, "name", ctx)?,
+        kind,
+        parent: usize::try_from(parent).ok(),
+        child: field(py, j, "child", ctx)?,
+        x: field(py, j, "x", ctx)?,
+        y: field(py, j, "y", ctx)?,
+        angle: field(py, j, "angle", ctx)?,
+    })
+}
+
+/// Reads `n × dof` arrays q, q̇, q̈ (checked) as core states.
+pub fn states<'a>(
+    py: Python<'_>,
+    model: &HumanModel,
+    q: &'a PyReadonlyArrayDyn<'_, f64>,
+    qd: &'a PyReadonlyArrayDyn<'_, f64>,
+    qdd: &'a PyReadonlyArrayDyn<'_, f64>,
+) -> PyResult<States<'a>> {
+    let dof = Some(model.dof());
+    for (a, name) in [(q, "q"), (qd, "qd"), (qdd, "qdd")] {
+        expect_shape(py, a, name, &[None, dof])?;
+    }
+    States::new(
+        model,
+        flat(py, q, "q")?,
+        flat(py, qd, "qd")?,
+        flat(py, qdd, "qdd")?,
+    )
+    .map_err(|e| crate::convert::to_py_err(py, e))
+}
+
+fn one_state(
+    py: Python<'_>,
+    model: &HumanModel,
+    a: &PyReadonlyArrayDyn<'_, f64>,
+    name: &str,
+) -> PyResult<Vec<f64>> {
+    expect_shape(py, a, name, &[Some(model.dof())])?;
+    let v = flat(py, a, name)?.to_vec();
+    robowalk_core::error::ensure_finite(name, &v).map_err(|e| crate::convert::to_py_err(py, e))?;
+    Ok(v)
+}
+
+fn loads_of(
+    py: Python<'_>,
+    model: &HumanModel,
+    loads: Option<&PyReadonlyArrayDyn<'_, f64>>,
+    n: usize,
+) -> PyResult<Option<Vec<ExternalForces>>> {
+    let Some(l) = loads else { return Ok(None) };
+    expect_shape(py, l, "loads", &[Some(n), Some(model.body_count()), Some(3)])?;
+    batch::loads_from_rows(model, flat(py, l, "loads")?, n)
+        .map(Some)
+        .map_err(|e| crate::convert::to_py_err(py, e))
+}
+
+#[pymethods]
+impl Model {
+    #[new]
+    fn new(py: Python<'_>, spec: &Bound<'_, PyDict>) -> PyResult<Self> {
+        let spec = parse_spec(py, spec)?;
+        let inner = HumanModel::from_spec(&spec).map_err(|e| crate::convert::to_py_err(py, e))?;
+        Ok(Model { inner })
+    }
+
+    #[getter]
+    fn name(&self) -> String {
+        self.inner.name.clone()
+    }
+
+    #[getter]
+    fn coordinate_names(&self) -> Vec<String> {
+        self.inner.coordinates.clone()
+    }
+
+    /// Names of the bodies of the expanded tree (virtual base bodies contain ':').
+    #[getter]
+    fn body_names(&self) -> Vec<String> {
+        self.inner.bodies.iter().map(|b| b.name.clone()).collect()
+    }
+
+    /// Names of the joints of the expanded tree (joint i carries body i).
+    #[getter]
+    fn joint_names(&self) -> Vec<String> {
+        self.inner.joints.iter().map(|j| j.name.clone()).collect()
+    }
+
+    #[getter]
+    fn dof(&self) -> usize {
+        self.inner.dof()
+    }
+
+    #[getter]
+    fn body_count(&self) -> usize {
+        self.inner.body_count()
+    }
+
+    #[getter]
+    fn total_mass(&self) -> f64 {
+        self.inner.total_mass()
+    }
+
+    #[getter]
+    fn gravity(&self) -> (f64, f64) {
+        (self.inner.gravity.x, self.inner.gravity.y)
+    }
+
+    /// `(rotation, tx, ty)` coordinate indices of the floating base, or None.
+    #[getter]
+    fn base_coordinates(&self) -> Option<(usize, usize, usize)> {
+        self.inner.base.map(|b| (b.rotation, b.tx, b.ty))
+    }
+
+    /// Per body: (mass, com_x, com_y, izz about COM) in the body frame.
+    #[getter]
+    fn inertias(&self) -> Vec<(f64, f64, f64, f64)> {
+        self.inner
+            .bodies
+            .iter()
+            .map(|b| {
+                let c = b.inertia.com();
+                (b.inertia.m, c.x, c.y, b.inertia.izz_com())
+            })
+            .collect()
+    }
+
+    /// Per joint: (parent body or -1, x, y, angle of the joint frame in the parent).
+    #[getter]
+    fn joint_placements(&self) -> Vec<(i64, f64, f64, f64)> {
+        self.inner
+            .joints
+            .iter()
+            .map(|j| {
+                (
+                    j.parent.map_or(-1, |p| p as i64),
+                    j.tree.pos.x,
+                    j.tree.pos.y,
+                    j.tree.angle(),
+                )
+            })
+            .collect()
+    }
+
+    /// Per joint: 'revolute', 'slider_x' or 'slider_y'.
+    #[getter]
+    fn joint_kinds(&self) -> Vec<&'static str> {
+        use robowalk_core::human::JointKind::*;
+        self.inner
+            .joints
+            .iter()
+            .map(|j| match j.kind {
+                Revolute => "revolute",
+                SliderX => "slider_x",
+                SliderY => "slider_y",
+            })
+            .collect()
+    }
+
+    /// For each joint, the index of its coordinate.
+    #[getter]
+    fn joint_coordinates(&self) -> Vec<usize> {
+        self.inner.joints.iter().map(|j| j.coordinate).collect()
+    }
+
+    /// Body index of a body or OpenSim frame name.
+    fn body_index(&self, py: Python<'_>, name: &str) -> PyResult<usize> {
+        self.inner
+            .body(name)
+            .map_err(|e| crate::convert::to_py_err(py, e))
+    }
+
+    /// `(body, x, y, angle)` of a named frame, or None.
+    fn frame(&self, name: &str) -> Option<(usize, f64, f64, f64)> {
+        self.inner
+            .frame(name)
+            .map(|f| (f.body, f.pose.pos.x, f.pose.pos.y, f.pose.angle()))
+    }
+
+    /// Generalized forces `(n, dof)` and, if `reactions`, joint reaction forces in
+    /// ground axes `(n, body_count, 2)`. `loads`: `(n, body_count, 3)` ground-frame
+    /// spatial forces `(moment about the ground origin, fx, fy)`.
+    #[pyo3(signature = (q, qd, qdd, loads=None, reactions=false))]
+    fn inverse_dynamics<'py>(
+        &self,
+        py: Python<'py>,
+        q: PyReadonlyArrayDyn<'py, f64>,
+        qd: PyReadonlyArrayDyn<'py, f64>,
+        qdd: PyReadonlyArrayDyn<'py, f64>,
+        loads: Option<PyReadonlyArrayDyn<'py, f64>>,
+        reactions: bool,
+    ) -> PyResult<(Bound<'py, PyAny>, Option<Bound<'py, PyAny>>)> {
+        let m = &self.inner;
+        let s = states(py, m, &q, &qd, &qdd)?;
+        let loads = loads_of(py, m, loads.as_ref(), s.n)?;
+        let (tau, rx) = run_detached(py, || {
+            Ok(batch::inverse_dynamics(m, &s, loads.as_deref(), reactions))
+        })?;
+        let rx = rx.map(|r| array(py, r, &[s.n, m.body_count(), 2])).transpose()?;
+        Ok((array(py, tau, &[s.n, m.dof()])?, rx))
+    }
+
+    /// The Newton–Euler check at one state: generalized forces `(dof,)` and joint
+    /// wrenches in ground axes `(body_count, 3)` = (moment, fx, fy) at each joint centre.
+    #[pyo3(signature = (q, qd, qdd, loads=None))]
+    fn newton_euler<'py>(
+        &self,
+        py: Python<'py>,
+        q: PyReadonlyArrayDyn<'py, f64>,
+        qd: PyReadonlyArrayDyn<'py, f64>,
+        qdd: PyReadonlyArrayDyn<'py, f64>,
+        loads: Option<PyReadonlyArrayDyn<'py, f64>>,
+    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
+        let m = &self.inner;
+        let (q, qd, qdd) = (
+            one_state(py, m, &q, "q")?,
+            one_state(py, m, &qd, "qd")?,
+            one_state(py, m, &qdd, "qdd")?,
+        );
+        let loads = match loads {
+            None => None,
+            Some(l) => {
+                expect_shape(py, &l, "loads", &[Some(m.body_count()), Some(3)])?;
+                Some(
+                    batch::loads_from_rows(m, flat(py, &l, "loads")?, 1)
+                        .map_err(|e| crate::convert::to_py_err(py, e))?
+                        .remove(0),
+                )
+            }
+        };
+        let sol = run_detached(py, || {
+            newton_euler(m, &mut Data::new(m), &q, &qd, &qdd, loads.as_ref())
+        })?;
+        let w: Vec<f64> = sol.wrench.iter().flat_map(|f| [f.n, f.f.x, f.f.y]).collect();
+        Ok((
+            array(py, sol.tau, &[m.dof()])?,
+            array(py, w, &[m.body_count(), 3])?,
+        ))
+    }
+
+    /// `M(q)` per sample: `(n, dof, dof)`.
+    fn mass_matrix<'py>(
+        &self,
+        py: Python<'py>,
+        q: PyReadonlyArrayDyn<'py, f64>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let m = &self.inner;
+        expect_shape(py, &q, "q", &[None, Some(m.dof())])?;
+        let qs = flat(py, &q, "q")?;
+        robowalk_core::error::ensure_finite("q", qs).map_err(|e| crate::convert::to_py_err(py, e))?;
+        let n = q.shape()[0];
+        let out = run_detached(py, || Ok(batch::mass_matrices(m, qs, n)))?;
+        array(py, out, &[n, m.dof(), m.dof()])
+    }
+
+    /// Whole-body COM position, velocity, acceleration per sample: `(n, 6)`.
+    fn center_of_mass<'py>(
+        &self,
+        py: Python<'py>,
+        q: PyReadonlyArrayDyn<'py, f64>,
+        qd: PyReadonlyArrayDyn<'py, f64>,
+        qdd: PyReadonlyArrayDyn<'py, f64>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let m = &self.inner;
+        let s = states(py, m, &q, &qd, &qdd)?;
+        let out = run_detached(py, || Ok(batch::centers_of_mass(m, &s)))?;
+        array(py, out, &[s.n, 6])
+    }
+
+    /// Kinematics of the point `local` (body coordinates) of `body`: `(n, 6)`.
+    fn point_kinematics<'py>(
+        &self,
+        py: Python<'py>,
+        q: PyReadonlyArrayDyn<'py, f64>,
+        qd: PyReadonlyArrayDyn<'py, f64>,
+        qdd: PyReadonlyArrayDyn<'py, f64>,
+        body: usize,
+        local: (f64, f64),
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let m = &self.inner;
+        self.check_body(py, body)?;
+        let s = states(py, m, &q, &qd, &qdd)?;
+        let out = run_detached(py, || {
+            Ok(batch::point_kinematics(m, &s, body, Vec2::new(local.0, local.1)))
+        })?;
+        array(py, out, &[s.n, 6])
+    }
+
+    /// Every body's pose per sample: `(n, body_count, 3)` = (x, y, angle).
+    fn body_poses<'py>(
+        &self,
+        py: Python<'py>,
+        q: PyReadonlyArrayDyn<'py, f64>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let m = &self.inner;
+        expect_shape(py, &q, "q", &[None, Some(m.dof())])?;
+        let qs = flat(py, &q, "q")?;
+        robowalk_core::error::ensure_finite("q", qs).map_err(|e| crate::convert::to_py_err(py, e))?;
+        let n = q.shape()[0];
+        let out = run_detached(py, || Ok(batch::body_poses(m, qs, n)))?;
+        array(py, out, &[n, m.body_count(), 3])
+    }
+
+    /// The 2×dof Jacobian of the point `local` of `body` at one configuration.
+    fn point_jacobian<'py>(
+        &self,
+        py: Python<'py>,
+        q: PyReadonlyArrayDyn<'py, f64>,
+        body: usize,
+        local: (f64, f64),
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let m = &self.inner;
+        self.check_body(py, body)?;
+        let q = one_state(py, m, &q, "q")?;
+        let cols = run_detached(py, || {
+            let mut data = Data::new(m);
+            update_poses(m, &mut data, &q);
+            let p = data.pose[body].point_to_parent(Vec2::new(local.0, local.1));
+            Ok(point_jacobian(m, &data, body, p))
+        })?;
+        let rows: Vec<f64> = (0..2).flat_map(|r| cols.iter().map(move |c| c[r])).collect();
+        array(py, rows, &[2, m.dof()])
+    }
+
+    /// SSP contact solve per sample (3×3 base form). `stance`: per sample the stance
+    /// foot body (-1: skip, the row is NaN). Returns `(n, dof + 5)`: torques, then
+    /// (fx, fy, mz) at the contact point and the point (x, y).
+    #[pyo3(signature = (q, qd, qdd, stance, local=(0.0, 0.0), loads=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn single_support<'py>(
+        &self,
+        py: Python<'py>,
+        q: PyReadonlyArrayDyn<'py, f64>,
+        qd: PyReadonlyArrayDyn<'py, f64>,
+        qdd: PyReadonlyArrayDyn<'py, f64>,
+        stance: Vec<i64>,
+        local: (f64, f64),
+        loads: Option<PyReadonlyArrayDyn<'py, f64>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let m = &self.inner;
+        let s = states(py, m, &q, &qd, &qdd)?;
+        let loads = loads_of(py, m, loads.as_ref(), s.n)?;
+        let contacts = stance
+            .iter()
+            .map(|&b| {
+                if b < 0 {
+                    return Ok(None);
+                }
+                self.check_body(py, b as usize)?;
+                Ok(Some(ContactPoint {
+                    body: b as usize,
+                    local: Vec2::new(local.0, local.1),
+                }))
+            })
+            .collect::<PyResult<Vec<_>>>()?;
+        let out = run_detached(py, || batch::single_support(m, &s, loads.as_deref(), &contacts))?;
+        array(py, out, &[s.n, m.dof() + 5])
+    }
+
+    /// One state, the paper's full `[D Jcᵀ]` SSP form (or DSP minimum norm with two
+    /// feet): `(tau (dof,), contacts (k, 5))`.
+    #[pyo3(signature = (q, qd, qdd, feet, local=(0.0, 0.0)))]
+    fn contact_solve_full<'py>(
+        &self,
+        py: Python<'py>,
+        q: PyReadonlyArrayDyn<'py, f64>,
+        qd: PyReadonlyArrayDyn<'py, f64>,
+        qdd: PyReadonlyArrayDyn<'py, f64>,
+        feet: Vec<usize>,
+        local: (f64, f64),
+    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
+        let m = &self.inner;
+        let (q, qd, qdd) = (
+            one_state(py, m, &q, "q")?,
+            one_state(py, m, &qd, "qd")?,
+            one_state(py, m, &qdd, "qdd")?,
+        );
+        for &b in &feet {
+            self.check_body(py, b)?;
+        }
+        let point = |b: usize| ContactPoint {
+            body: b,
+            local: Vec2::new(local.0, local.1),
+        };
+        let sol = run_detached(py, || {
+            let mut data = Data::new(m);
+            match feet.as_slice() {
+                [b] => solve_single_support_full(m, &mut data, [&q, &qd, &qdd], None, point(*b)),
+                [l, r] => solve_double_support(m, &mut data, [&q, &qd, &qdd], None, [point(*l), point(*r)]),
+                _ => Err(Error::Config(
+                    "feet must list one (SSP) or two (DSP) foot bodies".into(),
+                )),
+            }
+        })?;
+        let c: Vec<f64> = sol
+            .contacts
+            .iter()
+            .flat_map(|c| [c.force.x, c.force.y, c.moment, c.point.x, c.point.y])
+            .collect();
+        let k = sol.contacts.len();
+        Ok((array(py, sol.tau, &[m.dof()])?, array(py, c, &[k, 5])?))
+    }
+
+    /// The bias `C(q, q̇) + G(q)` at one state: `(dof,)`.
+    fn bias_forces<'py>(
+        &self,
+        py: Python<'py>,
+        q: PyReadonlyArrayDyn<'py, f64>,
+        qd: PyReadonlyArrayDyn<'py, f64>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let m = &self.inner;
+        let (q, qd) = (one_state(py, m, &q, "q")?, one_state(py, m, &qd, "qd")?);
+        let out = run_detached(py, || Ok(crba::bias_forces(m, &mut Data::new(m), &q, &qd)))?;
+        array(py, out, &[m.dof()])
+    }
+
+    /// The gravity forces `G(q)` at one configuration: `(dof,)`.
+    fn gravity_forces<'py>(
+        &self,
+        py: Python<'py>,
+        q: PyReadonlyArrayDyn<'py, f64>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let m = &self.inner;
+        let q = one_state(py, m, &q, "q")?;
+        let out = run_detached(py, || Ok(crba::gravity_forces(m, &mut Data::new(m), &q)))?;
+        array(py, out, &[m.dof()])
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "<robowalk._core.Model '{}': {} coordinates, {} bodies, {:.2} kg>",
+            self.inner.name,
+            self.inner.dof(),
+            self.inner.body_count(),
+            self.inner.total_mass()
+        )
+    }
+}
+
+impl Model {
+    fn check_body(&self, py: Python<'_>, body: usize) -> PyResult<()> {
+        if body < self.inner.body_count() {
+            Ok(())
+        } else {
+            Err(package_error(
+                py,
+                "ConfigError",
+                format!(
+                    "body index {body} out of range ({} bodies)",
+                    self.inner.body_count()
+                ),
+            ))
+        }
+    }
+}
+
+/// A ground-frame spatial force from a point force (helper for tests and callers).
+#[pyfunction]
+pub fn point_force_wrench(point: (f64, f64), force: (f64, f64), moment: f64) -> (f64, f64, f64) {
+    let f = Force::at_point(Vec2::new(point.0, point.1), Vec2::new(force.0, force.1), moment);
+    (f.n, f.f.x, f.f.y)
+}

@@ -1,0 +1,69 @@
+"""robowalk: human-model-in-the-loop design of the RoboWalk exoskeleton.
+
+The library takes a person's walk (an OpenSim model, motion and ground forces),
+simulates the person and the RoboWalk bodyweight-support device together in the
+sagittal plane, and searches the device's dimensions so that the user's knees work
+less, the motor is small and the device does not push the user sideways.
+
+Main entry points:
+
+* :class:`HumanModel` — ``HumanModel.from_osim(path)``, ``HumanModel.default()``;
+  inverse dynamics, mass matrix, COM, Jacobians (Rust core).
+* :class:`Gait` — ``Gait.from_opensim(motion, grf)``, ``Gait.default()``; q, q̇, q̈
+  through OpenSim's own InverseDynamicsTool pipeline, phases.
+* :func:`inverse_dynamics` — OpenSim-comparable inverse dynamics of a gait.
+* :class:`Design`, :func:`analyze` — what a device design does to the user.
+* :func:`optimize`, :func:`compare` — the paper's three strategies and Table 6.
+
+Units are SI (m, kg, s, N, N·m, rad) everywhere except where a name says ``_deg``
+or ``_rpm``. Errors are :class:`RobowalkError` subclasses (see :mod:`robowalk.errors`).
+"""
+
+from robowalk._core import __version__
+from robowalk.analysis import Analysis, analyze
+from robowalk.augmented import AugmentedModel
+from robowalk.design import DEFAULT_BOUNDS, EXTENDED_BOUNDS, Attachment, Design, Device
+from robowalk.errors import (
+    ConfigError,
+    GaitDataError,
+    InfeasibleDesignError,
+    LoadsFileError,
+    ModelError,
+    ModelFileError,
+    MotionFileError,
+    RobowalkError,
+)
+from robowalk.gait import PHASES, Gait
+from robowalk.inverse_dynamics import InverseDynamics, inverse_dynamics
+from robowalk.model import HumanModel, PointLoad
+from robowalk.optimize import Comparison, OptimizeResult, compare, optimize
+
+__all__ = [
+    "DEFAULT_BOUNDS",
+    "EXTENDED_BOUNDS",
+    "PHASES",
+    "Analysis",
+    "Attachment",
+    "AugmentedModel",
+    "Comparison",
+    "ConfigError",
+    "Design",
+    "Device",
+    "Gait",
+    "GaitDataError",
+    "HumanModel",
+    "InfeasibleDesignError",
+    "InverseDynamics",
+    "LoadsFileError",
+    "ModelError",
+    "ModelFileError",
+    "MotionFileError",
+    "OptimizeResult",
+    "PointLoad",
+    "RobowalkError",
+    "__version__",
+    "analyze",
+    "compare",
+    "inverse_dynamics",
+    "optimize",
+]

@@ -1,0 +1,394 @@
+"""What one design does to one person's walk (MODEL.md §6–8; paper Figures 13, 15, 17, 19, 20).
+
+>>> a = robowalk.analyze(model, gait, robowalk.Design.intuitive())     # doctest: +SKIP
+>>> a.peak_motor_torque, a.rms_horizontal_force                         # doctest: +SKIP
+
+Every per-leg array has columns ``(left, right)``; SI units, radians; forces on the
+user in ground axes. Samples the robot cannot reach are NaN in the "with robot" arrays
+(``feasible`` tells which).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from robowalk.augmented import AugmentedModel, cost_spec
+from robowalk.design import Attachment, Design, Device
+from robowalk.gait import Gait
+from robowalk.io.atomic import atomic_directory
+from robowalk.io.storage import write_storage
+from robowalk.model import HumanModel
+
+__all__ = ["UNITS", "Analysis", "analyze"]
+
+#: Units of every per-sample array of an :class:`Analysis`.
+UNITS: dict[str, str] = {
+    "time": "s",
+    "motor_torque": "N·m",
+    "motor_speed": "rad/s",
+    "motor_speed_rpm": "rpm",
+    "theta1": "rad",
+    "theta2": "rad",
+    "horizontal_force": "N",
+    "seat_force": "N",
+    "ankle_force": "N",
+    "rail_forces": "N",
+    "knee_torque": "N·m",
+    "knee_torque_without": "N·m",
+    "knee_force": "N",
+    "knee_force_without": "N",
+    "knee_force_vector": "N",
+    "knee_force_vector_without": "N",
+    "joint_torques": "N·m",
+    "joint_torques_without": "N·m",
+    "contact_wrench": "N, N, N·m",
+    "contact_wrench_without": "N, N, N·m",
+}
+
+
+@dataclass(frozen=True)
+class Analysis:
+    """Per-sample series of a design over a window, and summary metrics.
+
+    Attributes (``n`` = window samples; ``[..., 0]`` left, ``[..., 1]`` right):
+        design, p, window (sample indices), time ``(n,)`` s, phase ``(n,)`` labels.
+        motor_torque ``(n, 2)`` Tm (N·m, lower link/motor on upper link).
+        motor_speed ``(n, 2)`` θ̇₂ (rad/s); motor_speed_rpm ``(n, 2)``.
+        theta1, theta2 ``(n, 2)`` link angles (rad; θ₁ from the downward vertical).
+        horizontal_force ``(n,)`` the disturbing force Fx (N, + forward) on the user.
+        seat_force ``(n, 2)`` total seat force on the user (x, y; N) at O.
+        ankle_force ``(n, 2, 2)`` force on each foot at E (x, y; N).
+        rail_forces ``(n, 2, 2)`` F₁, F₂ per leg (N).
+        knee_torque, knee_torque_without ``(n, 2)`` the user's knee torques (N·m).
+        knee_force, knee_force_without ``(n, 2)`` bone-on-bone force magnitudes (N), and
+            ``knee_force_vector[_without]`` ``(n, 2, 2)`` (x, y).
+        joint_torques, joint_torques_without ``(n, 7)``, columns ``joint_torque_names``.
+        contact_wrench, contact_wrench_without ``(n, 2, 3)`` ground on each foot
+            (fx, fy N; mz N·m about the ankle centre); zero off the ground.
+        feasible ``(n,)``: the robot reaches, |θ₂| ≥ 15°, stance |Tm| ≥ 8 N·m (per sample).
+        evaluation: cost, violation and sums of squares over the window (dict).
+    """
+
+    design: Design
+    p: float
+    window: np.ndarray
+    time: np.ndarray
+    phase: np.ndarray
+    motor_torque: np.ndarray
+    motor_speed: np.ndarray
+    theta1: np.ndarray
+    theta2: np.ndarray
+    horizontal_force: np.ndarray
+    seat_force: np.ndarray
+    ankle_force: np.ndarray
+    rail_forces: np.ndarray
+    knee_torque: np.ndarray
+    knee_torque_without: np.ndarray
+    knee_force_vector: np.ndarray
+    knee_force_vector_without: np.ndarray
+    joint_torques: np.ndarray
+    joint_torques_without: np.ndarray
+    joint_torque_names: tuple[str, ...]
+    contact_wrench: np.ndarray
+    contact_wrench_without: np.ndarray
+    reachable: np.ndarray
+    feasible: np.ndarray
+    evaluation: dict[str, float] = field(default_factory=dict)
+
+    # -- derived series -------------------------------------------------------------
+
+    @property
+    def motor_speed_rpm(self) -> np.ndarray:
+        return self.motor_speed * (60.0 / (2.0 * math.pi))
+
+    @property
+    def knee_force(self) -> np.ndarray:
+        return np.linalg.norm(self.knee_force_vector, axis=2)
+
+    @property
+    def knee_force_without(self) -> np.ndarray:
+        return np.linalg.norm(self.knee_force_vector_without, axis=2)
+
+    @property
+    def stance(self) -> np.ndarray:
+        """``(n,)`` stance leg per sample: 0 left, 1 right, -1 none (DSP/FLIGHT)."""
+        return np.select([self.phase == "SSP_L", self.phase == "SSP_R"], [0, 1], -1)
+
+    @property
+    def stance_motor_torque(self) -> np.ndarray:
+        """``(n,)`` the stance leg's Tm (NaN outside single support)."""
+        out = np.full(self.time.shape, np.nan)
+        s = self.stance
+        for leg in (0, 1):
+            out[s == leg] = self.motor_torque[s == leg, leg]
+        return out
+
+    # -- summary metrics ------------------------------------------------------------
+
+    @property
+    def peak_motor_torque(self) -> float:
+        """max |Tm| over both legs and the window (N·m)."""
+        return float(np.nanmax(np.abs(self.motor_torque))) if self.reachable.any() else math.nan
+
+    @property
+    def speed_at_peak_torque_rpm(self) -> float:
+        """|θ̇₂| (rpm) of the leg and sample where |Tm| peaks."""
+        if not self.reachable.any():
+            return math.nan
+        k, leg = np.unravel_index(np.nanargmax(np.abs(self.motor_torque)), self.motor_torque.shape)
+        return float(abs(self.motor_speed_rpm[k, leg]))
+
+    @property
+    def rms_motor_torque(self) -> float:
+        """RMS of the stance leg's Tm over the window's single-support samples (N·m)."""
+        return _rms(self.stance_motor_torque)
+
+    @property
+    def rms_horizontal_force(self) -> float:
+        """RMS of Fx over the window (N)."""
+        return _rms(self.horizontal_force)
+
+    @property
+    def mean_knee_torque(self) -> np.ndarray:
+        """``(2,)`` mean |τ_knee| with the robot (N·m), left and right."""
+        return np.nanmean(np.abs(self.knee_torque), axis=0)
+
+    @property
+    def mean_knee_torque_without(self) -> np.ndarray:
+        """``(2,)`` mean |τ_knee| without the robot (N·m)."""
+        return np.nanmean(np.abs(self.knee_torque_without), axis=0)
+
+    @property
+    def mean_knee_force(self) -> np.ndarray:
+        """``(2,)`` mean bone-on-bone knee force with the robot (N)."""
+        return np.nanmean(self.knee_force, axis=0)
+
+    @property
+    def mean_knee_force_without(self) -> np.ndarray:
+        return np.nanmean(self.knee_force_without, axis=0)
+
+    def summary(self) -> dict[str, Any]:
+        """The headline numbers (SI; the motor speed in rpm)."""
+        return {
+            "design": str(self.design),
+            "L": self.design.L,
+            "r": self.design.r,
+            "R": self.design.R,
+            "theta_opt_deg": self.design.theta_opt_deg,
+            "LL1": self.design.LL1,
+            "LL2": self.design.LL2,
+            "samples": int(self.time.size),
+            "feasible_samples": int(self.feasible.sum()),
+            "peak_motor_torque": self.peak_motor_torque,
+            "speed_at_peak_torque_rpm": self.speed_at_peak_torque_rpm,
+            "rms_motor_torque": self.rms_motor_torque,
+            "rms_horizontal_force": self.rms_horizontal_force,
+            "mean_knee_torque_left": float(self.mean_knee_torque[0]),
+            "mean_knee_torque_right": float(self.mean_knee_torque[1]),
+            "mean_knee_torque_left_without": float(self.mean_knee_torque_without[0]),
+            "mean_knee_torque_right_without": float(self.mean_knee_torque_without[1]),
+            "mean_knee_force_left": float(self.mean_knee_force[0]),
+            "mean_knee_force_right": float(self.mean_knee_force[1]),
+            "mean_knee_force_left_without": float(self.mean_knee_force_without[0]),
+            "mean_knee_force_right_without": float(self.mean_knee_force_without[1]),
+            "cost": self.evaluation.get("cost", math.nan),
+            "violation": self.evaluation.get("violation", math.nan),
+        }
+
+    # -- export ---------------------------------------------------------------------
+
+    def columns(self) -> dict[str, np.ndarray]:
+        """Every per-sample series as named 1-D columns (``_l``/``_r``, ``_x``/``_y`` suffixes)."""
+        cols: dict[str, np.ndarray] = {"time": self.time}
+        legs = ("l", "r")
+        per_leg = {
+            "motor_torque": self.motor_torque,
+            "motor_speed_rpm": self.motor_speed_rpm,
+            "theta1": self.theta1,
+            "theta2": self.theta2,
+            "knee_torque": self.knee_torque,
+            "knee_torque_without": self.knee_torque_without,
+            "knee_force": self.knee_force,
+            "knee_force_without": self.knee_force_without,
+        }
+        for name, a in per_leg.items():
+            for i, s in enumerate(legs):
+                cols[f"{name}_{s}"] = a[:, i]
+        cols["horizontal_force"] = self.horizontal_force
+        cols["seat_force_x"], cols["seat_force_y"] = self.seat_force[:, 0], self.seat_force[:, 1]
+        for i, s in enumerate(legs):
+            cols[f"ankle_force_{s}_x"] = self.ankle_force[:, i, 0]
+            cols[f"ankle_force_{s}_y"] = self.ankle_force[:, i, 1]
+            cols[f"rail_force1_{s}"] = self.rail_forces[:, i, 0]
+            cols[f"rail_force2_{s}"] = self.rail_forces[:, i, 1]
+        for j, name in enumerate(self.joint_torque_names):
+            cols[f"{name}_moment"] = self.joint_torques[:, j]
+            cols[f"{name}_moment_without"] = self.joint_torques_without[:, j]
+        cols["feasible"] = self.feasible.astype(float)
+        return cols
+
+    def to_dataframe(self) -> Any:
+        """The per-sample columns as a pandas DataFrame indexed by sample (needs pandas)."""
+        try:
+            import pandas as pd
+        except ImportError as e:  # pragma: no cover - depends on the environment
+            raise ImportError("to_dataframe() needs pandas: pip install pandas") from e
+        frame = pd.DataFrame(self.columns(), index=pd.Index(self.window, name="sample"))
+        frame.insert(1, "phase", self.phase)
+        return frame
+
+    def save(self, directory: str | os.PathLike[str]) -> Path:
+        """Writes ``analysis.csv``, ``analysis.sto`` (OpenSim-readable) and ``summary.json``
+        into ``directory``, atomically (all or nothing). Returns the directory."""
+        cols = self.columns()
+        names = [k for k in cols if k != "time"]
+        values = np.column_stack([cols[k] for k in names])
+        with atomic_directory(directory) as tmp:
+            header = ",".join(["sample", "phase", *cols])
+            lines = [header]
+            for i, k in enumerate(self.window):
+                row = [str(int(k)), str(self.phase[i])] + [repr(float(cols[c][i])) for c in cols]
+                lines.append(",".join(row))
+            (tmp / "analysis.csv").write_text("\n".join(lines) + "\n")
+            write_storage(tmp / "analysis.sto", self.time, names, values, name="robowalk analysis")
+            (tmp / "summary.json").write_text(
+                json.dumps(_jsonable(self.summary()), indent=2) + "\n"
+            )
+        return Path(directory)
+
+    def __repr__(self) -> str:
+        return (
+            f"Analysis({self.design}; {self.time.size} samples, peak |Tm| "
+            f"{self.peak_motor_torque:.1f} N·m, RMS Fx {self.rms_horizontal_force:.1f} N)"
+        )
+
+
+def _rms(a: np.ndarray) -> float:
+    a = a[np.isfinite(a)]
+    return float(np.sqrt(np.mean(a**2))) if a.size else math.nan
+
+
+def _jsonable(d: Mapping[str, Any]) -> dict[str, Any]:
+    return {k: (None if isinstance(v, float) and not math.isfinite(v) else v) for k, v in d.items()}
+
+
+def analyze(
+    model: HumanModel | AugmentedModel,
+    gait: Gait | None = None,
+    design: Design | None = None,
+    p: float = 0.33,
+    window: str | ArrayLike = "SSP_L",
+    *,
+    device: Device | None = None,
+    attachment: Attachment | None = None,
+    objective: str = "hmil",
+    weights: Mapping[str, float] | tuple[float, ...] | None = None,
+    constraints: Mapping[str, Any] | None = None,
+    slow: bool = False,
+) -> Analysis:
+    """Simulates the user and the device together over a window.
+
+    Args:
+        model: the user (or an :class:`~robowalk.augmented.AugmentedModel` to reuse).
+        gait: the walk (ignored when ``model`` is an AugmentedModel).
+        design: the device (default: :meth:`Design.intuitive`).
+        p: fraction of body weight the seat carries in single support.
+        window: ``"SSP_L"`` (the paper's), ``"SSP_R"``, ``"SSP"``, ``"all"``, or indices.
+        objective, weights, constraints: how ``evaluation`` scores the design.
+        slow: compute the user's response by a full RNEA per sample (the slow path)
+            instead of the precomputed linear map; both agree to round-off.
+    """
+    aug = (
+        model
+        if isinstance(model, AugmentedModel)
+        else _augmented(model, gait, p, device, attachment)
+    )
+    design = design or Design.intuitive()
+    idx = aug.window(window)
+    spec = cost_spec(objective, weights, constraints)
+    raw = aug._core.analyze(design.to_vector().tolist(), idx.tolist(), spec, slow)
+    return _from_core(aug, design, idx, raw)
+
+
+def _augmented(
+    model: HumanModel,
+    gait: Gait | None,
+    p: float,
+    device: Device | None,
+    attachment: Attachment | None,
+) -> AugmentedModel:
+    return AugmentedModel(
+        model, gait if gait is not None else Gait.default(model), p, device, attachment
+    )
+
+
+def _from_core(
+    aug: AugmentedModel, design: Design, idx: np.ndarray, raw: dict[str, Any]
+) -> Analysis:
+    legs = (raw["left"], raw["right"])
+    stack = lambda key: np.column_stack([leg[key] for leg in legs])  # noqa: E731
+    stack3 = lambda key: np.stack([leg[key] for leg in legs], axis=1)  # noqa: E731
+    actuated = [aug.model.coordinate_names[c] for c in raw["actuated"]]
+    n_act = len(actuated)
+    knees = [actuated.index(k) for k in aug.model.sides.knees]
+
+    def split(y: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        torques = y[:, :n_act]
+        contacts = y[:, n_act : n_act + 6].reshape(-1, 2, 3)
+        knee_force = y[:, n_act + 6 : n_act + 10].reshape(-1, 2, 2)
+        return torques, contacts, knee_force
+
+    with_t, with_c, with_k = split(raw["with_robot"])
+    wo_t, wo_c, wo_k = split(raw["without_robot"])
+    motor = stack("tm")
+    theta2 = stack("theta2")
+    phase = aug.gait.phase[idx]
+    feasible = _feasible_samples(np.asarray(raw["reachable"]), motor, theta2, phase)
+    return Analysis(
+        design=design,
+        p=aug.p,
+        window=idx,
+        time=aug.gait.time[idx],
+        phase=phase,
+        motor_torque=motor,
+        motor_speed=stack("theta2_rate"),
+        theta1=stack("theta1"),
+        theta2=theta2,
+        horizontal_force=raw["seat_force"][:, 0],
+        seat_force=raw["seat_force"],
+        ankle_force=-stack3("ankle_force"),
+        rail_forces=np.stack([np.column_stack((leg["f1"], leg["f2"])) for leg in legs], axis=1),
+        knee_torque=with_t[:, knees],
+        knee_torque_without=wo_t[:, knees],
+        knee_force_vector=with_k,
+        knee_force_vector_without=wo_k,
+        joint_torques=with_t,
+        joint_torques_without=wo_t,
+        joint_torque_names=tuple(actuated),
+        contact_wrench=with_c,
+        contact_wrench_without=wo_c,
+        reachable=np.asarray(raw["reachable"], dtype=bool),
+        feasible=feasible,
+        evaluation=dict(raw["evaluation"]),
+    )
+
+
+def _feasible_samples(
+    reachable: np.ndarray, motor: np.ndarray, theta2: np.ndarray, phase: np.ndarray
+) -> np.ndarray:
+    """Per sample: reachable, both |θ₂| ≥ 15°, and stance |Tm| ≥ 8 N·m (default limits)."""
+    with np.errstate(invalid="ignore"):
+        ok = reachable & np.all(np.abs(theta2) >= math.radians(15.0), axis=1)
+        for leg, label in ((0, "SSP_L"), (1, "SSP_R")):
+            stance = phase == label
+            ok[stance] &= np.abs(motor[stance, leg]) >= 8.0
+    return ok

@@ -1,0 +1,213 @@
+"""The RoboWalk design, its fixed device settings and where it attaches (MODEL.md §5, §12).
+
+>>> d = robowalk.Design(L=0.44, r=0.46, R=0.30, theta_opt_deg=34)
+>>> round(d.LL1, 3), round(d.LL2, 3)
+(0.254, 0.41)
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from robowalk.errors import ConfigError
+
+__all__ = [
+    "DEFAULT_BOUNDS",
+    "EXTENDED_BOUNDS",
+    "Attachment",
+    "Design",
+    "Device",
+    "bounds_arrays",
+]
+
+#: Design-variable bounds of the paper's search (L, r, R in m; θopt in degrees).
+DEFAULT_BOUNDS: dict[str, tuple[float, float]] = {
+    "L": (0.25, 0.65),
+    "r": (0.25, 0.75),
+    "R": (0.15, 0.55),
+    "theta_opt_deg": (10.0, 50.0),
+}
+#: Extra variables of the extended design (MODEL.md §12): O's offset in the pelvis frame
+#: and E's offset along the foot (m).
+EXTENDED_BOUNDS: dict[str, tuple[float, float]] = {
+    "o_dx": (-0.10, 0.10),
+    "o_dy": (-0.10, 0.10),
+    "e_dx": (-0.05, 0.15),
+}
+
+
+@dataclass(frozen=True)
+class Design:
+    """One RoboWalk design (the same for both legs).
+
+    Attributes:
+        L: distance from the rail-arc centre O to the robot knee K (m).
+        r: lower-link length, K to the robot ankle E (m).
+        R: rail-arc radius (m).
+        theta_opt_deg: angle at O between O→K and O→first bearing (degrees).
+        o_dx, o_dy: offset of O from its default, pelvis frame (m; extended design).
+        e_dx: offset of E from its default along each foot (m; extended design).
+    """
+
+    L: float
+    r: float
+    R: float
+    theta_opt_deg: float
+    o_dx: float = 0.0
+    o_dy: float = 0.0
+    e_dx: float = 0.0
+
+    def __post_init__(self) -> None:
+        for name in ("L", "r", "R", "theta_opt_deg", "o_dx", "o_dy", "e_dx"):
+            value = getattr(self, name)
+            if not isinstance(value, (int, float, np.floating, np.integer)) or not math.isfinite(
+                value
+            ):
+                raise ConfigError(f"Design.{name} = {value!r} must be a finite number")
+            object.__setattr__(self, name, float(value))
+        for name in ("L", "r", "R"):
+            if getattr(self, name) <= 0:
+                raise ConfigError(f"Design.{name} = {getattr(self, name)} m must be positive")
+
+    @classmethod
+    def intuitive(cls) -> Design:
+        """The paper's design before optimization: L 0.55, r 0.55, R 0.20 m, θopt 30°."""
+        return cls(L=0.55, r=0.55, R=0.20, theta_opt_deg=30.0)
+
+    @property
+    def theta_opt(self) -> float:
+        """θopt (rad)."""
+        return math.radians(self.theta_opt_deg)
+
+    @property
+    def extended(self) -> bool:
+        """True when the attachment points are moved (MODEL.md §12)."""
+        return (self.o_dx, self.o_dy, self.e_dx) != (0.0, 0.0, 0.0)
+
+    def links(self, theta_r_deg: float = 30.0) -> tuple[float, float]:
+        """``(LL₁, LL₂)`` (m): robot knee to each bearing, by the law of cosines (Eqs. 29–30)."""
+        t1 = self.theta_opt
+        t2 = t1 + math.radians(theta_r_deg)
+        ll1 = math.sqrt(self.L**2 + self.R**2 - 2 * self.L * self.R * math.cos(t1))
+        ll2 = math.sqrt(self.L**2 + self.R**2 - 2 * self.L * self.R * math.cos(t2))
+        return ll1, ll2
+
+    @property
+    def LL1(self) -> float:  # noqa: N802 (the paper's name)
+        """Robot knee to first bearing (m), with θR = 30°."""
+        return self.links()[0]
+
+    @property
+    def LL2(self) -> float:  # noqa: N802 (the paper's name)
+        """Robot knee to second bearing (m), with θR = 30°."""
+        return self.links()[1]
+
+    def to_vector(self, extended: bool | None = None) -> np.ndarray:
+        """The core's design vector ``[L, r, R, θopt (rad)]`` (+ ``[o_dx, o_dy, e_dx]``)."""
+        base = [self.L, self.r, self.R, self.theta_opt]
+        if extended or (extended is None and self.extended):
+            base += [self.o_dx, self.o_dy, self.e_dx]
+        return np.array(base)
+
+    @classmethod
+    def from_vector(cls, x: ArrayLike) -> Design:
+        """From ``[L, r, R, θopt (rad)]`` or the 7-entry extended vector."""
+        v = np.asarray(x, dtype=float)
+        if v.shape not in ((4,), (7,)):
+            raise ConfigError(f"a design vector has 4 or 7 entries, got shape {v.shape}")
+        extra = dict(zip(("o_dx", "o_dy", "e_dx"), v[4:].tolist(), strict=False))
+        return cls(L=v[0], r=v[1], R=v[2], theta_opt_deg=math.degrees(v[3]), **extra)
+
+    def __str__(self) -> str:
+        s = f"L {self.L:.3f} m, r {self.r:.3f} m, R {self.R:.3f} m, θopt {self.theta_opt_deg:.1f}°"
+        if self.extended:
+            s += f", O offset ({self.o_dx:+.3f}, {self.o_dy:+.3f}) m, E offset {self.e_dx:+.3f} m"
+        return s
+
+
+@dataclass(frozen=True)
+class Device:
+    """Device settings the optimizer does not change (paper Table 1, MODEL.md §5).
+
+    Attributes:
+        theta_r_deg: angle at O between the two bearings (degrees).
+        m1: upper-link mass (kg), shared by the two rods K→B₁, K→B₂.
+        m2: lower-link mass (kg), a uniform rod K→E.
+    """
+
+    theta_r_deg: float = 30.0
+    m1: float = 3.0
+    m2: float = 1.0
+
+    def __post_init__(self) -> None:
+        if not (0.0 < self.theta_r_deg < 180.0):
+            raise ConfigError(f"Device.theta_r_deg = {self.theta_r_deg} must lie in (0, 180)")
+        for name in ("m1", "m2"):
+            m = getattr(self, name)
+            if not (math.isfinite(m) and m >= 0):
+                raise ConfigError(f"Device.{name} = {m} kg must be finite and ≥ 0")
+
+    def to_dict(self, p: float) -> dict[str, float]:
+        return {"theta_r": math.radians(self.theta_r_deg), "m1": self.m1, "m2": self.m2, "p": p}
+
+
+@dataclass(frozen=True)
+class Attachment:
+    """Where the device attaches to the user (MODEL.md §5).
+
+    Attributes:
+        o: the rail-arc centre O in the pelvis frame (m); ``None`` = the mean whole-body
+            COM in the pelvis frame over every sample of the gait (the paper's "approximate
+            CoG of the user").
+        e: the robot ankle E in each foot frame, from the ankle centre (m).
+    """
+
+    o: tuple[float, float] | None = None
+    e: tuple[float, float] = (0.05, 0.0)
+
+    def __post_init__(self) -> None:
+        for name in ("o", "e"):
+            v = getattr(self, name)
+            if v is None:
+                continue
+            a = np.asarray(v, dtype=float)
+            if a.shape != (2,) or not np.all(np.isfinite(a)):
+                raise ConfigError(f"Attachment.{name} = {v!r} must be two finite numbers (m)")
+
+
+def bounds_arrays(
+    bounds: Mapping[str, tuple[float, float]] | None, extended: bool
+) -> tuple[list[str], list[float], list[float]]:
+    """Names and (lower, upper) in the core's units (θopt in rad) of the design search box.
+
+    ``bounds`` overrides any of :data:`DEFAULT_BOUNDS` (and :data:`EXTENDED_BOUNDS` when
+    ``extended``) by name.
+    """
+    table = dict(DEFAULT_BOUNDS)
+    if extended:
+        table.update(EXTENDED_BOUNDS)
+    for name, pair in (bounds or {}).items():
+        if name not in table:
+            hint = (
+                " (set extended=True for the attachment offsets)" if name in EXTENDED_BOUNDS else ""
+            )
+            raise ConfigError(
+                f"unknown design variable {name!r} in bounds; valid: {', '.join(table)}{hint}"
+            )
+        lo, hi = (float(v) for v in pair)
+        if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
+            raise ConfigError(f"bounds[{name!r}] = {pair!r}: need finite lower < upper")
+        if name in ("L", "r", "R") and lo <= 0:
+            raise ConfigError(f"bounds[{name!r}] = {pair!r}: lengths must stay positive")
+        table[name] = (lo, hi)
+    names = list(table)
+    lower = [table[n][0] for n in names]
+    upper = [table[n][1] for n in names]
+    k = names.index("theta_opt_deg")
+    lower[k], upper[k] = math.radians(lower[k]), math.radians(upper[k])
+    return names, lower, upper

@@ -1,0 +1,331 @@
+"""A walk as the core needs it: q, q̇, q̈ at each sample, phases, measured loads (MODEL.md §4).
+
+>>> gait = robowalk.Gait.default()               # subject01's walk, OpenSim's ID pipeline
+>>> gait.q.shape, gait.phase[:3]                  # doctest: +SKIP
+((151, 10), array(['DSP', 'DSP', 'DSP'], dtype='<U6'))
+
+By default the coordinates go through OpenSim's own InverseDynamicsTool pipeline
+(pad, 3rd-order Butterworth forward and backward at 6 Hz, natural quintic spline
+derivatives, at the tool's own output times), so inverse dynamics here and in OpenSim
+are comparable to round-off. ``method="scipy"`` uses ``filtfilt`` + cubic splines.
+"""
+
+from __future__ import annotations
+
+import os
+import warnings
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from robowalk import datasets
+from robowalk.errors import ConfigError, LoadsFileError, MotionFileError
+from robowalk.io.loads import ExternalLoads, read_external_loads
+from robowalk.io.storage import Storage, read_storage
+from robowalk.model import HumanModel, PointLoad
+from robowalk.smoothing import Smoothed, loads_at, smooth_opensim, smooth_scipy
+
+__all__ = ["PHASES", "Gait", "contact_from_kinematics", "phases_from_contact"]
+
+#: The phase labels, in the order of their codes (0..3) in the core.
+PHASES = ("DSP", "SSP_L", "SSP_R", "FLIGHT")
+
+
+@dataclass(frozen=True)
+class Gait:
+    """A walk's samples: times, coordinates and their derivatives, phases, loads.
+
+    Attributes:
+        time: ``(n,)`` s.
+        q, qd, qdd: ``(n, dof)`` in the model's coordinate order (m, rad; /s; /s²).
+        phase: ``(n,)`` labels ``DSP``, ``SSP_L``, ``SSP_R``, ``FLIGHT``.
+        coordinate_names: the columns of ``q``.
+        loads: measured external loads at the samples (ground axes), if a GRF was given.
+        source: where the data came from (paths and settings), for the record.
+    """
+
+    time: np.ndarray
+    q: np.ndarray
+    qd: np.ndarray
+    qdd: np.ndarray
+    phase: np.ndarray
+    coordinate_names: tuple[str, ...]
+    loads: tuple[PointLoad, ...] = ()
+    source: dict[str, str] = field(default_factory=dict)
+
+    # -- construction ---------------------------------------------------------------
+
+    @classmethod
+    def from_opensim(
+        cls,
+        motion_path: str | os.PathLike[str],
+        grf: str | os.PathLike[str] | None = None,
+        model: HumanModel | None = None,
+        lowpass_hz: float = 6.0,
+        *,
+        method: str = "opensim",
+        resample_hz: float | None = None,
+        phase_from: str = "auto",
+        grf_threshold: float = 20.0,
+        contact_tolerance: float = 0.02,
+    ) -> Gait:
+        """Reads an OpenSim motion (``.mot``/``.sto``) and, optionally, its ExternalLoads.
+
+        Args:
+            motion_path: coordinates file (IK output); columns are matched to the model's
+                coordinates by name; degrees are converted where ``inDegrees=yes``.
+            grf: ExternalLoads ``.xml`` (its ``datafile`` holds the forces).
+            model: the model whose coordinates to read (default: the bundled subject01).
+            lowpass_hz: low-pass cut-off for the coordinates (Hz); ``<= 0``: no filter.
+            method: ``"opensim"`` (the InverseDynamicsTool's pipeline, the default) or
+                ``"scipy"`` (zero-phase Butterworth + cubic spline).
+            resample_hz: evaluate at a uniform rate instead of the source's times.
+            phase_from: ``"grf"`` (vertical force above ``grf_threshold`` N),
+                ``"kinematics"`` (a foot is in contact while its lowest heel/toe point is
+                within ``contact_tolerance`` m of the lowest point of either foot), or
+                ``"auto"`` (GRF when given).
+        """
+        model = HumanModel.default() if model is None else model
+        storage = read_storage(motion_path)
+        values = _coordinates_from(storage, model)
+        smoothed = _smooth(storage.time, values, lowpass_hz, method, resample_hz)
+        loads = () if grf is None else _measured_loads(read_external_loads(grf), model, smoothed)
+        phase = _phases(model, smoothed, loads, phase_from, grf_threshold, contact_tolerance)
+        source = {
+            "motion": str(motion_path),
+            "grf": "" if grf is None else str(grf),
+            "model": model.name,
+            "lowpass_hz": str(lowpass_hz),
+            "method": method,
+            "phase_from": phase_from,
+        }
+        return cls(
+            time=smoothed.time,
+            q=smoothed.q,
+            qd=smoothed.qd,
+            qdd=smoothed.qdd,
+            phase=phase,
+            coordinate_names=model.coordinate_names,
+            loads=loads,
+            source=source,
+        )
+
+    @classmethod
+    def default(cls, model: HumanModel | None = None) -> Gait:
+        """The bundled subject01 walk (two gait cycles at 60 Hz) with its measured GRF."""
+        return cls.from_opensim(datasets.WALK_MOTION, datasets.WALK_GRF, model=model)
+
+    # -- queries --------------------------------------------------------------------
+
+    @property
+    def n_samples(self) -> int:
+        return int(self.time.shape[0])
+
+    @property
+    def phase_codes(self) -> np.ndarray:
+        """``(n,)`` uint8 phase codes (0 DSP, 1 SSP_L, 2 SSP_R, 3 FLIGHT)."""
+        lookup = {p: i for i, p in enumerate(PHASES)}
+        return np.array([lookup[p] for p in self.phase], dtype=np.uint8)
+
+    def window(self, which: str | ArrayLike = "SSP_L") -> np.ndarray:
+        """Sample indices of a window: a phase label, ``"SSP"`` (both single supports),
+        ``"all"`` (every sample but FLIGHT), or explicit indices / a boolean mask."""
+        if isinstance(which, str):
+            if which == "all":
+                idx = np.flatnonzero(self.phase != "FLIGHT")
+            elif which == "SSP":
+                idx = np.flatnonzero(np.isin(self.phase, ("SSP_L", "SSP_R")))
+            elif which in PHASES:
+                idx = np.flatnonzero(self.phase == which)
+            else:
+                raise ConfigError(
+                    f"window {which!r}: expected one of {', '.join(PHASES)}, 'SSP', 'all', "
+                    "or sample indices"
+                )
+        else:
+            idx = _explicit_window(np.asarray(which), self.n_samples)
+        if idx.size == 0:
+            raise ConfigError(f"window {which!r} has no samples in this gait")
+        return idx.astype(np.int64)
+
+    def segments(self, label: str) -> list[tuple[int, int]]:
+        """Runs of consecutive samples with phase ``label``: ``[(first, last), ...]``."""
+        mask = np.concatenate(([False], self.phase == label, [False]))
+        edges = np.flatnonzero(np.diff(mask.astype(int)))
+        return [(int(a), int(b) - 1) for a, b in zip(edges[::2], edges[1::2], strict=True)]
+
+    def load_wrenches(self, model: HumanModel) -> np.ndarray | None:
+        """The measured loads as the core's per-body spatial forces ``(n, nb, 3)``."""
+        if not self.loads:
+            return None
+        return model._wrenches(self.loads, self.n_samples)
+
+    def __repr__(self) -> str:
+        counts = ", ".join(f"{p} {int(np.sum(self.phase == p))}" for p in PHASES)
+        return (
+            f"Gait({self.n_samples} samples, {self.time[0]:.3f}–{self.time[-1]:.3f} s, "
+            f"{counts}; loads: {len(self.loads)})"
+        )
+
+
+# -- reading ----------------------------------------------------------------------------
+
+
+def _coordinates_from(storage: Storage, model: HumanModel) -> np.ndarray:
+    """The model's coordinates from a storage, by name, in SI units (rad, m)."""
+    missing = [c for c in model.coordinate_names if not storage.has(c)]
+    if missing:
+        raise MotionFileError(
+            storage.path,
+            f"missing coordinate column(s) {', '.join(missing)} needed by model "
+            f"{model.name!r} (the file has {', '.join(storage.labels[1:])})",
+        )
+    values = storage.columns(model.coordinate_names)
+    rotational = model.is_rotational()
+    if storage.in_degrees:
+        values[:, rotational] = np.deg2rad(values[:, rotational])
+    _check_units(storage, values, rotational, model.coordinate_names)
+    return values
+
+
+def _check_units(
+    storage: Storage, values: np.ndarray, rotational: np.ndarray, names: Sequence[str]
+) -> None:
+    """Warns when angles are implausible for their declared unit (a mislabelled file)."""
+    if not rotational.any():
+        return
+    peak = np.abs(values[:, rotational]).max(axis=0)
+    worst = int(np.argmax(peak))
+    name = [n for n, r in zip(names, rotational, strict=True) if r][worst]
+    if peak[worst] > np.pi:
+        declared = "inDegrees=no" if storage.in_degrees is False else "no inDegrees header"
+        if storage.in_degrees is not True:
+            warnings.warn(
+                f"{storage.path}: {name} reaches {peak[worst]:.1f} rad with {declared}; "
+                "a human joint angle above π rad suggests the file is in degrees "
+                "(set inDegrees=yes in its header)",
+                stacklevel=4,
+            )
+
+
+def _smooth(
+    time: np.ndarray, values: np.ndarray, lowpass_hz: float, method: str, resample_hz: float | None
+) -> Smoothed:
+    eval_time = None
+    if resample_hz is not None:
+        if not (np.isfinite(resample_hz) and resample_hz > 0):
+            raise ConfigError(f"resample_hz = {resample_hz} must be a positive rate (Hz)")
+        eval_time = np.arange(time[0], time[-1] + 0.5 / resample_hz, 1.0 / resample_hz)
+        eval_time = eval_time[eval_time <= time[-1] + 1e-12]
+    if method == "opensim":
+        return smooth_opensim(time, values, lowpass_hz, eval_time=eval_time)
+    if method == "scipy":
+        return smooth_scipy(time, values, lowpass_hz, eval_time=eval_time)
+    raise ConfigError(f"method {method!r}: expected 'opensim' or 'scipy'")
+
+
+def _measured_loads(
+    loads: ExternalLoads, model: HumanModel, smoothed: Smoothed
+) -> tuple[PointLoad, ...]:
+    """ExternalForces at the sample times as planar ground-frame point loads (MODEL.md §3.4)."""
+    out = []
+    for ext in loads:
+        spec = ext.spec
+        for role, frame in (
+            ("force", spec.force_expressed_in_body),
+            ("point", spec.point_expressed_in_body),
+        ):
+            if frame != "ground":
+                raise LoadsFileError(
+                    loads.path,
+                    f"ExternalForce {spec.name!r}: {role} expressed in {frame!r}; only loads "
+                    "expressed in ground are supported (as OpenSim's GRF files are)",
+                )
+        try:
+            model.body_index(spec.applied_to_body)
+        except ConfigError:
+            raise LoadsFileError(
+                loads.path,
+                f"ExternalForce {spec.name!r} is applied to {spec.applied_to_body!r}, "
+                f"which is not a body of model {model.name!r}",
+            ) from None
+        force = loads_at(ext.time, ext.force[:, :2], smoothed.time)
+        point = (
+            np.zeros_like(force)
+            if ext.point is None
+            else loads_at(ext.time, ext.point[:, :2], smoothed.time)
+        )
+        torque = (
+            np.zeros(force.shape[0])
+            if ext.torque is None
+            else loads_at(ext.time, ext.torque[:, 2], smoothed.time)
+        )
+        out.append(PointLoad(spec.applied_to_body, point, force, torque))
+    return tuple(out)
+
+
+# -- phases -----------------------------------------------------------------------------
+
+
+def phases_from_contact(left: np.ndarray, right: np.ndarray) -> np.ndarray:
+    """Phase labels from per-sample foot-contact booleans."""
+    out = np.full(left.shape, "FLIGHT", dtype="<U6")
+    out[left & right] = "DSP"
+    out[left & ~right] = "SSP_L"
+    out[~left & right] = "SSP_R"
+    return out
+
+
+def contact_from_kinematics(
+    model: HumanModel, q: np.ndarray, tolerance: float = 0.02
+) -> tuple[np.ndarray, np.ndarray]:
+    """The paper's contact rule: a foot touches while its lowest heel/toe point is within
+    ``tolerance`` (m) of the lowest point of either foot. Returns ``(left, right)``."""
+    sides = model.sides
+    lowest = []
+    for heel, toe in zip(sides.heels, sides.toes, strict=True):
+        heights = [model.point_kinematics(p, (0.0, 0.0), q)[:, 1] for p in (heel, toe)]
+        lowest.append(np.minimum(*heights))
+    ground = np.minimum(*lowest)
+    return lowest[0] <= ground + tolerance, lowest[1] <= ground + tolerance
+
+
+def _phases(
+    model: HumanModel,
+    smoothed: Smoothed,
+    loads: tuple[PointLoad, ...],
+    phase_from: str,
+    threshold: float,
+    tolerance: float,
+) -> np.ndarray:
+    if phase_from not in ("auto", "grf", "kinematics"):
+        raise ConfigError(f"phase_from {phase_from!r}: expected 'auto', 'grf' or 'kinematics'")
+    if phase_from == "kinematics" or (phase_from == "auto" and not loads):
+        if not (np.isfinite(tolerance) and tolerance >= 0):
+            raise ConfigError(f"contact_tolerance = {tolerance} m must be ≥ 0")
+        return phases_from_contact(*contact_from_kinematics(model, smoothed.q, tolerance))
+    if not loads:
+        raise ConfigError("phase_from='grf' needs a GRF (ExternalLoads .xml) file")
+    if not (np.isfinite(threshold) and threshold >= 0):
+        raise ConfigError(f"grf_threshold = {threshold} N must be ≥ 0")
+    feet = [model.body_index(f) for f in model.sides.feet]
+    loaded = [np.zeros(smoothed.time.shape, dtype=bool) for _ in feet]
+    for load in loads:
+        body = model.body_index(load.body)
+        if body in feet:
+            loaded[feet.index(body)] |= np.asarray(load.force)[:, 1] > threshold
+    return phases_from_contact(*loaded)
+
+
+def _explicit_window(which: np.ndarray, n: int) -> np.ndarray:
+    if which.dtype == bool:
+        if which.shape != (n,):
+            raise ConfigError(f"a boolean window needs shape ({n},), got {which.shape}")
+        return np.flatnonzero(which)
+    if which.ndim != 1 or not np.issubdtype(which.dtype, np.integer):
+        raise ConfigError("a window is a phase name, a boolean mask, or 1-D integer indices")
+    if which.size and (which.min() < 0 or which.max() >= n):
+        raise ConfigError(f"window indices must lie in [0, {n - 1}]")
+    return which

@@ -1,0 +1,75 @@
+"""Inverse dynamics of a whole gait, laid out like OpenSim's InverseDynamicsTool output.
+
+>>> res = robowalk.inverse_dynamics(model, gait)          # measured GRF applied
+>>> res.save_sto("inverse_dynamics.sto")                   # OpenSim opens it
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+
+import numpy as np
+
+from robowalk.errors import ConfigError
+from robowalk.gait import Gait
+from robowalk.io.storage import write_storage
+from robowalk.model import HumanModel
+
+__all__ = ["InverseDynamics", "inverse_dynamics", "opensim_labels"]
+
+
+def opensim_labels(model: HumanModel) -> tuple[str, ...]:
+    """OpenSim's ID column names: ``<coordinate>_moment`` for angles, ``_force`` for lengths."""
+    return tuple(
+        f"{name}_{'moment' if rot else 'force'}"
+        for name, rot in zip(model.coordinate_names, model.is_rotational(), strict=True)
+    )
+
+
+@dataclass(frozen=True)
+class InverseDynamics:
+    """Generalized forces over a gait.
+
+    Attributes:
+        time: ``(n,)`` s.
+        tau: ``(n, dof)`` generalized forces (N·m / N), model coordinate order; with
+            measured loads the first three are the pelvis residuals, as in OpenSim.
+        labels: OpenSim's column names for ``tau``.
+        loads: ``"measured"`` or ``"none"``.
+    """
+
+    time: np.ndarray
+    tau: np.ndarray
+    labels: tuple[str, ...]
+    loads: str
+
+    def column(self, label: str) -> np.ndarray:
+        """One column by OpenSim name (``knee_angle_r_moment``) or coordinate name."""
+        for i, lab in enumerate(self.labels):
+            if label in (lab, lab.rsplit("_", 1)[0]):
+                return self.tau[:, i]
+        raise ConfigError(f"no column {label!r}; columns: {', '.join(self.labels)}")
+
+    def save_sto(self, path: str | os.PathLike[str]) -> None:
+        """Writes an OpenSim ``.sto`` (same column names as OpenSim's ID output), atomically."""
+        write_storage(
+            path, self.time, self.labels, self.tau, name="Inverse Dynamics Generalized Forces"
+        )
+
+
+def inverse_dynamics(model: HumanModel, gait: Gait, loads: str = "measured") -> InverseDynamics:
+    """RNEA over every sample of ``gait``.
+
+    Args:
+        loads: ``"measured"`` applies the gait's ExternalLoads (as OpenSim's tool does);
+            ``"none"`` applies nothing (then the pelvis rows carry the whole GRF).
+    """
+    if loads not in ("measured", "none"):
+        raise ConfigError(f"loads {loads!r}: expected 'measured' or 'none'")
+    if loads == "measured" and not gait.loads:
+        raise ConfigError("this gait has no measured loads (give Gait.from_opensim a grf= .xml)")
+    tau = model.inverse_dynamics(
+        gait.q, gait.qd, gait.qdd, gait.loads if loads == "measured" else None
+    )
+    return InverseDynamics(time=gait.time, tau=tau, labels=opensim_labels(model), loads=loads)

@@ -1,0 +1,6 @@
+"""Readers and writers for OpenSim's files.
+
+``.osim`` models (:mod:`robowalk.io.osim`), ``.mot``/``.sto`` storage
+(:mod:`robowalk.io.storage`), ExternalLoads (:mod:`robowalk.io.loads`), and atomic
+output (:mod:`robowalk.io.atomic`).
+"""

@@ -1,0 +1,451 @@
+"""Design optimization: the paper's three strategies on a deterministic parallel PSO
+(MODEL.md §9–11), and their comparison (the paper's Table 6).
+
+>>> res = robowalk.optimize(model, gait, strategy="hmil", seed=0)     # doctest: +SKIP
+>>> res.x, res.fun, res.nfev, res.wall_time                          # doctest: +SKIP
+
+Strategies: ``"per-sample"`` (1: J₁ at each sample, warm-started swarm), ``"whole-gait"``
+(2: J₂ over the window) and ``"hmil"`` (3: J₃, the human model in the loop). The same
+seed gives bit-identical results on any number of threads (``RAYON_NUM_THREADS``).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from robowalk.analysis import Analysis, analyze
+from robowalk.augmented import AugmentedModel, cost_spec
+from robowalk.design import Attachment, Design, Device, bounds_arrays
+from robowalk.errors import ConfigError
+from robowalk.gait import Gait
+from robowalk.model import HumanModel
+
+__all__ = ["STRATEGIES", "Comparison", "OptimizeResult", "PerSampleResult", "compare", "optimize"]
+
+#: Strategy names, in the paper's order, with their cost.
+STRATEGIES = {"per-sample": "force_torque", "whole-gait": "force_torque", "hmil": "hmil"}
+_HISTORY_FIELDS = ("cost", "violation", "fx2", "tm_stance2", "knee2", "tm_left2", "tm_right2")
+
+
+@dataclass(frozen=True)
+class PerSampleResult:
+    """Strategy 1's outputs: an optimum per window sample (paper Figure 14).
+
+    Attributes:
+        optima: ``(n, d)`` design vectors (θopt in degrees) per window sample.
+        optima_cost, optima_violation: ``(n,)`` J₁ and violation at each sample.
+        mean: the mean of the optima; ``mean_cost``/``mean_violation`` its J₂ score.
+        representative: window position of the optimum best over the whole window
+            (Deb's rules on violation, J₂); ``spread``: std of each variable over the optima.
+    """
+
+    optima: np.ndarray
+    optima_cost: np.ndarray
+    optima_violation: np.ndarray
+    mean: Design
+    mean_cost: float
+    mean_violation: float
+    representative: int
+    spread: np.ndarray
+
+
+@dataclass(frozen=True)
+class OptimizeResult:
+    """The outcome of :func:`optimize`, in scipy.optimize's idiom.
+
+    Attributes:
+        x: the best design. fun: its cost on the strategy's window cost (J₂ or J₃).
+        violation: its constraint violation (0 = feasible); success: feasible.
+        terms: RMS of each cost term over the window (N, N·m).
+        history: per iteration, ``cost``, ``violation`` and the best design vector
+            ``x`` (``(k, d)``, θopt in degrees) (paper Figures 14, 16, 18).
+        nfev, nit, wall_time (s), message, strategy, seed.
+        analysis: the best design's per-sample series over the window.
+        per_sample: strategy 1's extra outputs.
+    """
+
+    x: Design
+    fun: float
+    violation: float
+    success: bool
+    terms: dict[str, float]
+    history: dict[str, np.ndarray]
+    nfev: int
+    nit: int
+    wall_time: float
+    message: str
+    strategy: str
+    seed: int
+    analysis: Analysis
+    per_sample: PerSampleResult | None = None
+    variables: tuple[str, ...] = field(default=())
+
+    def __repr__(self) -> str:
+        return (
+            f"OptimizeResult(strategy={self.strategy!r}, x=Design({self.x}), fun={self.fun:.6g}, "
+            f"violation={self.violation:.3g}, nfev={self.nfev}, nit={self.nit}, "
+            f"wall_time={self.wall_time:.3f} s, message={self.message!r})"
+        )
+
+
+def optimize(
+    model: HumanModel | AugmentedModel,
+    gait: Gait | None = None,
+    strategy: str = "hmil",
+    particles: int = 500,
+    iterations: int = 100,
+    seed: int = 0,
+    bounds: Mapping[str, tuple[float, float]] | None = None,
+    weights: Mapping[str, float] | tuple[float, ...] | None = None,
+    p: float = 0.33,
+    window: str | ArrayLike = "SSP_L",
+    progress: bool | Callable[[int, int, float, float, int], bool | None] = True,
+    *,
+    iterations_per_sample: int = 20,
+    constraints: Mapping[str, Any] | None = None,
+    extended: bool = False,
+    device: Device | None = None,
+    attachment: Attachment | None = None,
+    pso: Mapping[str, float] | None = None,
+    time_budget: float | None = None,
+    stall_iterations: int | None = None,
+) -> OptimizeResult:
+    """Searches the design space with one of the paper's strategies.
+
+    Args:
+        model, gait: the user and the walk (or an :class:`AugmentedModel` and ``None``).
+        strategy: ``"hmil"``, ``"whole-gait"`` or ``"per-sample"``.
+        particles, iterations: swarm size and iterations (strategy 1: the swarm size;
+            its iterations are ``iterations_per_sample`` at each window sample).
+        seed: the PSO's seed; the same seed gives the same result on any thread count.
+        bounds: overrides of the search box by variable: ``L``, ``r``, ``R`` (m),
+            ``theta_opt_deg``; with ``extended``, also ``o_dx``, ``o_dy``, ``e_dx`` (m).
+        weights: cost weights (see :func:`robowalk.augmented.cost_spec`).
+        p: fraction of body weight the seat carries in single support.
+        window: the optimization window (default: every left single-support sample).
+        progress: show a progress bar (``True``), nothing (``False``), or a callable
+            ``f(iteration, total, best_cost, best_violation, nfev)``; returning ``False``
+            stops the run (raising ``KeyboardInterrupt``). Ctrl-C stops cleanly.
+        extended: also optimize the attachment points (MODEL.md §12).
+        pso: other PSO settings (``inertia``, ``cognitive``, ``social``,
+            ``velocity_clamp``, ``initial_velocity``, ``stall_tolerance``).
+        time_budget: stop after this many seconds; stall_iterations: stop after this
+            many iterations without improvement.
+    """
+    if strategy not in STRATEGIES:
+        raise ConfigError(f"strategy {strategy!r}: expected one of {', '.join(STRATEGIES)}")
+    _check_count("particles", particles)
+    _check_count("iterations", iterations)
+    _check_count("iterations_per_sample", iterations_per_sample)
+    aug = (
+        model
+        if isinstance(model, AugmentedModel)
+        else _augmented(model, gait, p, device, attachment)
+    )
+    names, lower, upper = bounds_arrays(bounds, extended)
+    idx = aug.window(window)
+    spec = cost_spec(STRATEGIES[strategy], weights, constraints)
+    settings = _pso_settings(particles, iterations, seed, pso, time_budget, stall_iterations)
+    total = iterations_per_sample * idx.size if strategy == "per-sample" else iterations
+    start = time.perf_counter()
+    with _ProgressReporter(progress, total, strategy) as report:
+        raw = aug._core.optimize(
+            strategy, idx.tolist(), (lower, upper), spec, settings, iterations_per_sample, report
+        )
+    wall = time.perf_counter() - start
+    best = Design.from_vector(raw["x"])
+    analysis = analyze(
+        aug,
+        design=best,
+        window=idx,
+        objective=STRATEGIES[strategy],
+        weights=weights,
+        constraints=constraints,
+    )
+    ev = raw["evaluation"]
+    history = _history(raw)
+    return OptimizeResult(
+        x=best,
+        fun=float(ev["cost"]),
+        violation=float(ev["violation"]),
+        success=bool(ev["violation"] == 0.0),
+        terms=_rms_terms(ev),
+        history=history,
+        nfev=int(raw["evaluations"]),
+        nit=int(raw["iterations"]),
+        wall_time=float(raw["wall_time"]) if raw["wall_time"] > 0 else wall,
+        message=_message(raw["stop"], ev),
+        strategy=strategy,
+        seed=int(seed),
+        analysis=analysis,
+        per_sample=_per_sample(raw.get("per_sample")),
+        variables=tuple(names),
+    )
+
+
+def _check_count(name: str, value: int) -> None:
+    if not isinstance(value, (int, np.integer)) or isinstance(value, bool) or value < 1:
+        raise ConfigError(f"{name} = {value!r} must be an integer ≥ 1")
+
+
+def _augmented(
+    model: HumanModel,
+    gait: Gait | None,
+    p: float,
+    device: Device | None,
+    attachment: Attachment | None,
+) -> AugmentedModel:
+    return AugmentedModel(
+        model, gait if gait is not None else Gait.default(model), p, device, attachment
+    )
+
+
+def _pso_settings(
+    particles: int,
+    iterations: int,
+    seed: int,
+    pso: Mapping[str, float] | None,
+    time_budget: float | None,
+    stall_iterations: int | None,
+) -> dict[str, Any]:
+    if not isinstance(seed, (int, np.integer)) or isinstance(seed, bool) or seed < 0:
+        raise ConfigError(f"seed = {seed!r} must be a non-negative integer")
+    settings: dict[str, Any] = {
+        "particles": int(particles),
+        "iterations": int(iterations),
+        "seed": int(seed),
+    }
+    settings.update(dict(pso or {}))
+    if time_budget is not None:
+        settings["time_budget"] = float(time_budget)
+    if stall_iterations is not None:
+        settings["stall_iterations"] = int(stall_iterations)
+    return settings
+
+
+def _history(raw: dict[str, Any]) -> dict[str, np.ndarray]:
+    rows = raw["history"]
+    out = {name: rows[:, i] for i, name in enumerate(_HISTORY_FIELDS)}
+    x = np.array(raw["history_x"], copy=True)
+    x[:, 3] = np.degrees(x[:, 3])
+    out["x"] = x
+    return out
+
+
+def _rms_terms(ev: Mapping[str, float]) -> dict[str, float]:
+    n, ns = max(int(ev["samples"]), 1), max(int(ev["stance_samples"]), 1)
+    return {
+        "rms_fx": math.sqrt(ev["fx2"] / n),
+        "rms_tm_stance": math.sqrt(ev["tm_stance2"] / ns),
+        "rms_knee": math.sqrt(ev["knee2"] / (2 * n)),
+        "rms_tm_left": math.sqrt(ev["tm_left2"] / n),
+        "rms_tm_right": math.sqrt(ev["tm_right2"] / n),
+    }
+
+
+def _message(stop: str, ev: Mapping[str, float]) -> str:
+    why = {
+        "iterations": "maximum number of iterations reached",
+        "stalled": "best cost stalled",
+        "time_budget": "time budget used up",
+    }[stop]
+    state = (
+        "feasible" if ev["violation"] == 0.0 else f"infeasible (violation {ev['violation']:.3g})"
+    )
+    return f"{why}; best design {state}"
+
+
+def _per_sample(raw: dict[str, Any] | None) -> PerSampleResult | None:
+    if raw is None:
+        return None
+    optima = np.array(raw["optima"], copy=True)
+    optima[:, 3] = np.degrees(optima[:, 3])
+    spread = np.array(raw["spread"], copy=True)
+    spread[3] = np.degrees(spread[3])
+    return PerSampleResult(
+        optima=optima,
+        optima_cost=raw["optima_evaluation"][:, 0],
+        optima_violation=raw["optima_evaluation"][:, 1],
+        mean=Design.from_vector(raw["mean"]),
+        mean_cost=float(raw["mean_evaluation"]["cost"]),
+        mean_violation=float(raw["mean_evaluation"]["violation"]),
+        representative=int(raw["representative"]),
+        spread=spread,
+    )
+
+
+class _ProgressReporter:
+    """A tqdm bar (or a user callback) fed by the core after every iteration."""
+
+    def __init__(self, progress: bool | Callable[..., Any], total: int, label: str):
+        self._callback = progress if callable(progress) else None
+        self._bar: Any = None
+        if progress is True:
+            from tqdm.auto import tqdm
+
+            self._bar = tqdm(total=total, desc=f"robowalk {label}", unit="it", leave=False)
+
+    def __enter__(self) -> Callable[[int, int, float, float, int], bool] | None:
+        if self._bar is None and self._callback is None:
+            return None
+        return self
+
+    def __call__(
+        self, iteration: int, total: int, cost: float, violation: float, nfev: int
+    ) -> bool:
+        if self._bar is not None:
+            self._bar.n = iteration
+            self._bar.set_postfix(cost=f"{cost:.4g}", violation=f"{violation:.3g}", refresh=False)
+            self._bar.refresh()
+        if self._callback is not None:
+            answer = self._callback(iteration, total, cost, violation, nfev)
+            return answer is None or bool(answer)
+        return True
+
+    def __exit__(self, *exc: object) -> None:
+        if self._bar is not None:
+            self._bar.close()
+
+
+# -- the paper's Table 6 ---------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Comparison:
+    """The intuitive design and the three strategies side by side (paper Table 6).
+
+    Attributes:
+        intuitive: the analysis of :meth:`Design.intuitive`.
+        results: ``{"per-sample": ..., "whole-gait": ..., "hmil": ...}``.
+        rows: one dict per design with the table's numbers.
+    """
+
+    intuitive: Analysis
+    results: dict[str, OptimizeResult]
+    rows: list[dict[str, Any]]
+
+    COLUMNS = (
+        ("design", "design", "{}"),
+        ("L", "L (m)", "{:.3f}"),
+        ("r", "r (m)", "{:.3f}"),
+        ("R", "R (m)", "{:.3f}"),
+        ("theta_opt_deg", "θopt (°)", "{:.1f}"),
+        ("LL1", "LL₁ (m)", "{:.3f}"),
+        ("LL2", "LL₂ (m)", "{:.3f}"),
+        ("peak_motor_torque", "peak |Tm| (N·m)", "{:.1f}"),
+        ("speed_at_peak_torque_rpm", "speed at peak (rpm)", "{:.1f}"),
+        ("rms_motor_torque", "RMS Tm stance (N·m)", "{:.1f}"),
+        ("mean_knee_torque", "mean |τ knee| L (N·m)", "{:.2f}"),
+        ("mean_knee_torque_without", "without robot (N·m)", "{:.2f}"),
+        ("rms_horizontal_force", "RMS Fx (N)", "{:.1f}"),
+        ("feasible", "feasible", "{}"),
+        ("wall_time", "time (s)", "{:.3f}"),
+        ("nfev", "evaluations", "{}"),
+    )
+
+    def to_markdown(self) -> str:
+        """The table in Markdown."""
+        head = "| " + " | ".join(c[1] for c in self.COLUMNS) + " |"
+        sep = "|" + "|".join("---" for _ in self.COLUMNS) + "|"
+        body = [
+            "| " + " | ".join(_cell(row.get(k), fmt) for k, _, fmt in self.COLUMNS) + " |"
+            for row in self.rows
+        ]
+        return "\n".join([head, sep, *body]) + "\n"
+
+    def to_csv(self) -> str:
+        """The table as CSV text (full precision)."""
+        keys = [c[0] for c in self.COLUMNS]
+        lines = [",".join(keys)]
+        lines += [
+            ",".join("" if row.get(k) is None else str(row.get(k)) for k in keys)
+            for row in self.rows
+        ]
+        return "\n".join(lines) + "\n"
+
+
+def _cell(value: Any, fmt: str) -> str:
+    if value is None or (isinstance(value, float) and not math.isfinite(value)):
+        return "–"
+    return fmt.format(value)
+
+
+def _row(name: str, a: Analysis, result: OptimizeResult | None) -> dict[str, Any]:
+    s = a.summary()
+    stance = 0 if np.all(a.phase == "SSP_L") else None
+    knee = s["mean_knee_torque_left"] if stance == 0 else float(np.nanmean(a.mean_knee_torque))
+    knee_wo = (
+        s["mean_knee_torque_left_without"]
+        if stance == 0
+        else float(np.nanmean(a.mean_knee_torque_without))
+    )
+    return {
+        "design": name,
+        "L": s["L"],
+        "r": s["r"],
+        "R": s["R"],
+        "theta_opt_deg": s["theta_opt_deg"],
+        "LL1": s["LL1"],
+        "LL2": s["LL2"],
+        "peak_motor_torque": s["peak_motor_torque"],
+        "speed_at_peak_torque_rpm": s["speed_at_peak_torque_rpm"],
+        "rms_motor_torque": s["rms_motor_torque"],
+        "mean_knee_torque": knee,
+        "mean_knee_torque_without": knee_wo,
+        "rms_horizontal_force": s["rms_horizontal_force"],
+        "feasible": (
+            result.success if result is not None else bool(a.evaluation.get("violation", 1) == 0)
+        ),
+        "wall_time": None if result is None else result.wall_time,
+        "nfev": None if result is None else result.nfev,
+    }
+
+
+def compare(
+    model: HumanModel | None = None,
+    gait: Gait | None = None,
+    *,
+    particles: int = 500,
+    iterations: int = 100,
+    seed: int = 0,
+    p: float = 0.33,
+    window: str | ArrayLike = "SSP_L",
+    progress: bool = True,
+    iterations_per_sample: int = 20,
+    strategies: tuple[str, ...] = tuple(STRATEGIES),
+    **kwargs: Any,
+) -> Comparison:
+    """Runs the intuitive design and every strategy on the same augmented model.
+
+    Defaults: the bundled subject01 and its walk, the paper's sizes (500 particles,
+    100 iterations; 20 per sample for strategy 1), the left single-support window.
+    Extra keyword arguments go to :func:`optimize` (bounds, weights, constraints...).
+    """
+    model = model or HumanModel.default()
+    gait = gait or Gait.default(model)
+    aug = AugmentedModel(model, gait, p, kwargs.pop("device", None), kwargs.pop("attachment", None))
+    intuitive = analyze(aug, design=Design.intuitive(), window=window)
+    results = {
+        s: optimize(
+            aug,
+            strategy=s,
+            particles=particles,
+            iterations=iterations,
+            seed=seed,
+            window=window,
+            progress=progress,
+            iterations_per_sample=iterations_per_sample,
+            **kwargs,
+        )
+        for s in strategies
+    }
+    rows = [_row("intuitive", intuitive, None)]
+    rows += [_row(name, r.analysis, r) for name, r in results.items()]
+    return Comparison(intuitive=intuitive, results=results, rows=rows)
