@@ -21,8 +21,8 @@ use crate::human::kinematics::{body_kinematics, update_kinematics};
 use crate::human::rnea::{joint_reaction_in_ground, rnea_in_field};
 use crate::human::{BodyKinematics, Data, ExternalForces, HumanModel, PointKinematics};
 use crate::robot::{
-    leg_forces, leg_kinematics, reach_shortfall, Control, Design, DeviceSettings, LegForces, LegGeometry,
-    LegKinematics,
+    leg_forces, leg_kinematics, reach_shortfall, Chord, Control, Design, DeviceSettings, LegForces,
+    LegGeometry, LegKinematics,
 };
 use crate::spatial::{Force, Motion, Vec2};
 
@@ -151,10 +151,15 @@ pub struct SampleContext {
     pub e: [PointKinematics; 2],
     /// `|E − O|` per leg at the defaults (m).
     pub reach: [f64; 2],
+    /// E relative to O per leg at the defaults (the robot IK's design-free input).
+    pub chords: [Chord; 2],
     /// Knee torques without the robot and their rows of `M` (left, right): the cost's
     /// compact copy.
     pub knee_tau0: [f64; 2],
     pub knee_map: [[f64; N_INPUT]; 2],
+    /// The same knee rows for point forces at the default O and E, folded: inputs
+    /// `(S_x, S_y, F_L,x, F_L,y, F_R,x, F_R,y)`.
+    pub knee_point_map: [[f64; 6]; 2],
     /// The whole response without the robot, and `M` row-major (`len × N_INPUT`).
     pub y0: Vec<f64>,
     pub map: Vec<f64>,
@@ -321,11 +326,34 @@ fn sample_context(
         o,
         e,
         reach: [(e[LEFT].pos - o.pos).norm(), (e[RIGHT].pos - o.pos).norm()],
+        chords: [Chord::new(&o, &e[LEFT]), Chord::new(&o, &e[RIGHT])],
         knee_tau0: knee_rows.map(|r| y0[r]),
         knee_map: knee_rows.map(row),
+        knee_point_map: knee_rows.map(|r| {
+            fold_points(
+                &row(r),
+                [
+                    o.pos - pelvis.pose.pos,
+                    e[LEFT].pos - feet[LEFT].pose.pos,
+                    e[RIGHT].pos - feet[RIGHT].pose.pos,
+                ],
+            )
+        }),
         y0,
         map,
     })
+}
+
+/// A row of `M` for point forces at fixed offsets `r` from the three body origins: the
+/// moment input `r × F = r.x F.y − r.y F.x` folded into the force columns.
+fn fold_points(row: &[f64; N_INPUT], r: [Vec2; 3]) -> [f64; 6] {
+    let mut out = [0.0; 6];
+    for (b, rb) in r.iter().enumerate() {
+        let (m, fx, fy) = (row[3 * b], row[3 * b + 1], row[3 * b + 2]);
+        out[2 * b] = fx - rb.y * m;
+        out[2 * b + 1] = fy + rb.x * m;
+    }
+    out
 }
 
 /// The linear map `M` (row-major, `len × N_INPUT`): the response to a unit wrench about
@@ -481,7 +509,7 @@ pub struct RobotLoads {
 
 impl RobotLoads {
     /// The three wrenches about the body origins (the fast path's `w`).
-    #[inline]
+    #[inline(always)]
     pub fn wrenches(&self, ctx: &SampleContext) -> [f64; N_INPUT] {
         let p = ctx.pelvis.pose.pos;
         let (l, r) = (ctx.feet[LEFT].pose.pos, ctx.feet[RIGHT].pose.pos);
@@ -513,7 +541,7 @@ impl RobotLoads {
 /// Solves both robot legs at one sample (MODEL.md §7): in single support the swing leg
 /// first with `Tm = 0`, then the stance leg so that the total seat support is
 /// `target`; otherwise both legs with `Tm = 0`.
-#[inline]
+#[inline(always)]
 pub fn device_sample(
     ctx: &SampleContext,
     geom: &LegGeometry,
@@ -522,21 +550,39 @@ pub fn device_sample(
     gravity: Vec2,
     target: f64,
 ) -> DeviceSample {
-    let (o, e) = ctx.attachment_points(design, attach);
+    if design.has_offsets() {
+        let (o, e) = ctx.attachment_points(design, attach);
+        let chords = [Chord::new(&o, &e[LEFT]), Chord::new(&o, &e[RIGHT])];
+        solve_legs(ctx.phase, geom, &o, &e, &chords, gravity, target)
+    } else {
+        solve_legs(ctx.phase, geom, &ctx.o, &ctx.e, &ctx.chords, gravity, target)
+    }
+}
+
+#[inline(always)]
+fn solve_legs(
+    phase: Phase,
+    geom: &LegGeometry,
+    o: &PointKinematics,
+    e: &[PointKinematics; 2],
+    chords: &[Chord; 2],
+    gravity: Vec2,
+    target: f64,
+) -> DeviceSample {
     let (kl, kr) = (
-        leg_kinematics(geom.l, geom.r, &o, &e[LEFT]),
-        leg_kinematics(geom.l, geom.r, &o, &e[RIGHT]),
+        leg_kinematics(geom.l, geom.r, &chords[LEFT]),
+        leg_kinematics(geom.l, geom.r, &chords[RIGHT]),
     );
     let (Some(kl), Some(kr)) = (kl, kr) else {
-        let shortfall = reach_shortfall(geom.l, geom.r, (e[LEFT].pos - o.pos).norm())
-            + reach_shortfall(geom.l, geom.r, (e[RIGHT].pos - o.pos).norm());
+        let shortfall = reach_shortfall(geom.l, geom.r, chords[LEFT].p)
+            + reach_shortfall(geom.l, geom.r, chords[RIGHT].p);
         return DeviceSample::Unreachable {
             shortfall: shortfall.max(f64::MIN_POSITIVE),
         };
     };
     let kin = [kl, kr];
-    let solve = |leg: usize, control| leg_forces(geom, &kin[leg], &o, &e[leg], gravity, control);
-    let forces = match ctx.phase.stance() {
+    let solve = |leg: usize, control| leg_forces(geom, &kin[leg], o, &e[leg], gravity, control);
+    let forces = match phase.stance() {
         Some(stance) => {
             let swing = 1 - stance;
             let free = solve(swing, Control::Free);
@@ -579,8 +625,25 @@ pub fn fast_response(ctx: &SampleContext, loads: &RobotLoads) -> Vec<f64> {
 }
 
 /// The fast path's knee torques `(left, right)` alone (N·m): the cost's inner product.
-#[inline]
-pub fn fast_knee_torques(ctx: &SampleContext, loads: &RobotLoads) -> [f64; 2] {
+/// `at_defaults`: the loads act at the default O and E (no design offsets), so the
+/// folded point map applies.
+#[inline(always)]
+pub fn fast_knee_torques(ctx: &SampleContext, loads: &RobotLoads, at_defaults: bool) -> [f64; 2] {
+    if at_defaults {
+        let f = [
+            loads.seat.x,
+            loads.seat.y,
+            loads.feet[LEFT].x,
+            loads.feet[LEFT].y,
+            loads.feet[RIGHT].x,
+            loads.feet[RIGHT].y,
+        ];
+        let dot = |row: &[f64; 6]| row.iter().zip(&f).map(|(m, w)| m * w).sum::<f64>();
+        return [
+            ctx.knee_tau0[LEFT] + dot(&ctx.knee_point_map[LEFT]),
+            ctx.knee_tau0[RIGHT] + dot(&ctx.knee_point_map[RIGHT]),
+        ];
+    }
     let w = loads.wrenches(ctx);
     let dot = |row: &[f64; N_INPUT]| row.iter().zip(&w).map(|(m, w)| m * w).sum::<f64>();
     [
@@ -720,7 +783,9 @@ pub(crate) mod tests {
                         ctx.index
                     );
                 }
-                let knees = fast_knee_torques(ctx, &loads);
+                let knees = fast_knee_torques(ctx, &loads, !design.has_offsets());
+                let folded = fast_knee_torques(ctx, &loads, false);
+                assert!((knees[0] - folded[0]).abs() + (knees[1] - folded[1]).abs() < 1e-9 * scale);
                 for leg in [LEFT, RIGHT] {
                     let r = pre.layout.torque(pre.attach.knees[leg]).unwrap();
                     assert!((knees[leg] - slow[r]).abs() < 1e-9 * scale);

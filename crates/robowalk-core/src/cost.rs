@@ -245,6 +245,7 @@ pub fn evaluate(pre: &Precompute, window: &[SampleContext], design: &Design, spe
     }
     let cos_theta2_min = c.theta2_min.cos();
     let with_knees = spec.objective == Objective::HumanInTheLoop && spec.weights.knee != 0.0;
+    let at_defaults = !design.has_offsets();
     let target = pre.support_target();
     let mut t = CostTerms::default();
     let mut finite = true;
@@ -280,7 +281,7 @@ pub fn evaluate(pre: &Precompute, window: &[SampleContext], design: &Design, spe
             }
         }
         if with_knees {
-            let [kl, kr] = fast_knee_torques(ctx, &loads);
+            let [kl, kr] = fast_knee_torques(ctx, &loads, at_defaults);
             t.knee2 += kl * kl + kr * kr;
         }
         finite &= fx.is_finite() && tm[LEFT].is_finite() && tm[RIGHT].is_finite();

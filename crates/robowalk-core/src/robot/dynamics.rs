@@ -45,7 +45,7 @@ pub struct LegForces {
 }
 
 /// Accelerations of the two link COMs (m/s²).
-#[inline]
+#[inline(always)]
 fn com_accelerations(geom: &LegGeometry, k: &LegKinematics, o_acc: Vec2, e_acc: Vec2) -> (Vec2, Vec2) {
     let (e1, e1p) = (k.e1, k.e1.perp());
     // d²/dt² e₁ = e₁' θ̈₁ − e₁ θ̇₁²;  d²/dt² e₁' = −e₁ θ̈₁ − e₁' θ̇₁².
@@ -58,7 +58,7 @@ fn com_accelerations(geom: &LegGeometry, k: &LegKinematics, o_acc: Vec2, e_acc: 
 }
 
 /// Solves one leg's seven equations under `control`.
-#[inline]
+#[inline(always)]
 pub fn leg_forces(
     geom: &LegGeometry,
     k: &LegKinematics,
@@ -77,8 +77,11 @@ pub fn leg_forces(
     let (a, tm) = match control {
         Control::Free => {
             let u2 = k.e2 * geom.r;
-            let det = u1.cross(u2);
-            let a = Vec2::new((c1 * u2.x - u1.x * c2) / det, (u2.y * c1 - u1.y * c2) / det);
+            let inv_det = 1.0 / u1.cross(u2);
+            let a = Vec2::new(
+                (c1 * u2.x - u1.x * c2) * inv_det,
+                (u2.y * c1 - u1.y * c2) * inv_det,
+            );
             (a, 0.0)
         }
         Control::SeatVertical(target) => {
@@ -139,7 +142,7 @@ pub fn link_states(
 mod tests {
     use super::*;
     use crate::robot::design::{Design, DeviceSettings};
-    use crate::robot::kinematics::leg_kinematics;
+    use crate::robot::kinematics::leg_kinematics_between;
 
     const G: Vec2 = Vec2::new(0.0, -9.80665);
 
@@ -166,7 +169,7 @@ mod tests {
             &DeviceSettings::default(),
         );
         let (o, e) = o_e(t);
-        let k = leg_kinematics(geom.l, geom.r, &o, &e).unwrap();
+        let k = leg_kinematics_between(geom.l, geom.r, &o, &e).unwrap();
         let f = leg_forces(&geom, &k, &o, &e, G, control);
         (geom, k, f, link_states(&geom, &k, &o, &e))
     }
@@ -210,7 +213,7 @@ mod tests {
         };
         let geom = LegGeometry::new(&Design::new(0.52, 0.5, 0.22, 0.4), &device);
         let (o, e) = o_e(0.7);
-        let k = leg_kinematics(geom.l, geom.r, &o, &e).unwrap();
+        let k = leg_kinematics_between(geom.l, geom.r, &o, &e).unwrap();
         let f = leg_forces(&geom, &k, &o, &e, G, Control::SeatVertical(240.0));
         assert!(f.seat.cross(e.pos - o.pos).abs() < 1e-10 * f.seat.norm());
         assert!((f.seat - f.b).norm() < 1e-10);

@@ -68,38 +68,87 @@ pub fn reach_shortfall(l: f64, r: f64, p: f64) -> f64 {
     }
 }
 
-/// Inverse kinematics and rates of a leg between O and E; `None` when E is out of reach.
-#[inline]
-pub fn leg_kinematics(l: f64, r: f64, o: &PointKinematics, e: &PointKinematics) -> Option<LegKinematics> {
-    let d = e.pos - o.pos;
-    let p2 = d.norm_squared();
-    let p = p2.sqrt();
+/// E relative to O: everything about a leg's two end points that no design changes.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Chord {
+    /// `d = E − O` (m), `P = |d|`, `P²`, `1/P`.
+    pub d: Vec2,
+    pub p: f64,
+    pub p2: f64,
+    pub inv_p: f64,
+    /// `Ė − Ȯ` (m/s).
+    pub w: Vec2,
+    /// `Ë − Ö` (m/s²).
+    pub z: Vec2,
+}
+
+impl Chord {
+    #[inline]
+    pub fn new(o: &PointKinematics, e: &PointKinematics) -> Chord {
+        let d = e.pos - o.pos;
+        let p2 = d.norm_squared();
+        let p = p2.sqrt();
+        Chord {
+            d,
+            p,
+            p2,
+            inv_p: 1.0 / p,
+            w: e.vel - o.vel,
+            z: e.acc - o.acc,
+        }
+    }
+}
+
+/// Inverse kinematics and rates of a leg of lengths `l`, `r` over `chord`; `None` when
+/// E is out of reach.
+///
+/// Closed forms on the branch (no trigonometry, one square root, one division):
+/// `e₁ × d = −hP/L` and `e₁ · d = aP/L`, so `sin θ₂ = −hP/(L r)`,
+/// `cos θ₂ = (aP − L²)/(L r)`, and with `k = 1/(hP)`:
+/// `θ̇₁ = −r k (w·e₂)`, `θ̇₁₂ = L k (w·e₁)` (likewise for the accelerations).
+#[inline(always)]
+pub fn leg_kinematics(l: f64, r: f64, chord: &Chord) -> Option<LegKinematics> {
+    let Chord {
+        d,
+        p,
+        p2,
+        inv_p,
+        w,
+        z,
+    } = *chord;
     if reach_shortfall(l, r, p) > 0.0 || p == 0.0 {
         return None;
     }
-    let inv_p = 1.0 / p;
     let a = (l * l - r * r + p2) * 0.5 * inv_p;
     let h = (l * l - a * a).max(0.0).sqrt();
-    let k_rel = (d * a + d.perp() * h) * inv_p;
-    let e1 = k_rel * (1.0 / l);
-    let e2 = (d - k_rel) * (1.0 / r);
-    let sin_theta2 = e1.cross(e2);
-    let cos_theta2 = e1.dot(e2);
-    let (inv_l_s, inv_r_s) = (1.0 / (l * sin_theta2), 1.0 / (r * sin_theta2));
-    let w = e.vel - o.vel;
-    let w1 = w.dot(e2) * inv_l_s;
-    let w12 = -w.dot(e1) * inv_r_s;
-    let z = e.acc - o.acc + e1 * (l * w1 * w1) + e2 * (r * w12 * w12);
+    let inv_l = 1.0 / l;
+    let e1 = (d * a + d.perp() * h) * (inv_p * inv_l);
+    let e2 = (d - e1 * l) * (1.0 / r);
+    let k = 1.0 / (h * p);
+    let lr_inv = inv_l / r;
+    let w1 = -r * k * w.dot(e2);
+    let w12 = l * k * w.dot(e1);
+    let z = z + e1 * (l * w1 * w1) + e2 * (r * w12 * w12);
     Some(LegKinematics {
         e1,
         e2,
-        sin_theta2,
-        cos_theta2,
+        sin_theta2: -h * p * lr_inv,
+        cos_theta2: (a * p - l * l) * lr_inv,
         w1,
         w12,
-        a1: z.dot(e2) * inv_l_s,
-        a12: -z.dot(e1) * inv_r_s,
+        a1: -r * k * z.dot(e2),
+        a12: l * k * z.dot(e1),
     })
+}
+
+/// [`leg_kinematics`] between two points.
+pub fn leg_kinematics_between(
+    l: f64,
+    r: f64,
+    o: &PointKinematics,
+    e: &PointKinematics,
+) -> Option<LegKinematics> {
+    leg_kinematics(l, r, &Chord::new(o, e))
 }
 
 #[cfg(test)]
@@ -130,9 +179,11 @@ mod tests {
         let (l, r) = (0.55, 0.5);
         for i in 0..50 {
             let (o, e) = o_e(0.05 * i as f64);
-            let k = leg_kinematics(l, r, &o, &e).unwrap();
+            let k = leg_kinematics_between(l, r, &o, &e).unwrap();
             let (t1, t2) = (k.theta1(), k.theta2());
             let closed = o.pos + u(t1) * l + u(t1 + t2) * r;
+            assert!((k.sin_theta2 - k.e1.cross(k.e2)).abs() < 1e-12);
+            assert!((k.cos_theta2 - k.e1.dot(k.e2)).abs() < 1e-12);
             assert!((closed - e.pos).norm() < 1e-12);
             let d = e.pos - o.pos;
             let p = d.norm();
@@ -150,7 +201,7 @@ mod tests {
             let t = 0.1 * i as f64;
             let at = |t: f64| {
                 let (o, e) = o_e(t);
-                leg_kinematics(l, r, &o, &e).unwrap()
+                leg_kinematics_between(l, r, &o, &e).unwrap()
             };
             let (m, c, p) = (at(t - h), at(t), at(t + h));
             let fd = |f: fn(&LegKinematics) -> f64| (f(&p) - f(&m)) / (2.0 * h);
@@ -165,7 +216,7 @@ mod tests {
     fn out_of_reach_is_reported() {
         let (o, e) = o_e(0.0);
         let p = (e.pos - o.pos).norm();
-        assert!(leg_kinematics(0.3, 0.3, &o, &e).is_none());
+        assert!(leg_kinematics_between(0.3, 0.3, &o, &e).is_none());
         assert!((reach_shortfall(0.3, 0.3, p) - (p - 0.6)).abs() < 1e-15);
         assert!((reach_shortfall(2.0, 0.3, p) - (1.7 - p)).abs() < 1e-15);
         assert_eq!(reach_shortfall(0.6, 0.6, p), 0.0);

@@ -7,4 +7,4 @@ pub mod kinematics;
 
 pub use design::{Design, DeviceSettings, LegGeometry};
 pub use dynamics::{leg_forces, Control, LegForces};
-pub use kinematics::{leg_kinematics, reach_shortfall, LegKinematics};
+pub use kinematics::{leg_kinematics, leg_kinematics_between, reach_shortfall, Chord, LegKinematics};
