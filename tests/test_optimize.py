@@ -1,0 +1,129 @@
+"""Design optimization on the bundled walk (MODEL.md §9–11, the paper's §4–5).
+
+The qualitative results of the paper, checked at the paper's size (500 particles,
+100 iterations; the whole comparison takes well under a second here): HMIL's optimum has
+a lower mean knee torque than the whole-gait optimum, and both need a smaller motor than
+the intuitive design.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import robowalk as rw
+
+
+@pytest.fixture(scope="module")
+def aug() -> rw.AugmentedModel:
+    model = rw.HumanModel.default()
+    return rw.AugmentedModel(model, rw.Gait.default(model))
+
+
+@pytest.fixture(scope="module")
+def comparison(aug: rw.AugmentedModel) -> rw.Comparison:
+    model, gait = aug.model, aug.gait
+    return rw.compare(model, gait, progress=False)
+
+
+def test_hmil_lowers_the_knee_torque_below_the_whole_gait_optimum(comparison):
+    hmil = comparison.results["hmil"].analysis
+    whole = comparison.results["whole-gait"].analysis
+    assert hmil.mean_knee_torque[0] < whole.mean_knee_torque[0]
+
+
+def test_optimized_designs_need_a_smaller_motor_than_the_intuitive_one(comparison):
+    peak = comparison.intuitive.peak_motor_torque
+    for name in ("hmil", "whole-gait", "per-sample"):
+        assert comparison.results[name].analysis.peak_motor_torque < peak, name
+
+
+def test_every_strategy_returns_a_feasible_design_inside_the_bounds(comparison):
+    for name, res in comparison.results.items():
+        assert res.success, (name, res.message)
+        x = res.x
+        for var, (lo, hi) in rw.DEFAULT_BOUNDS.items():
+            assert lo <= getattr(x, var) <= hi, (name, var)
+        assert x.LL1 >= 0.20 - 1e-12
+
+
+def test_history_records_the_best_so_far(comparison):
+    res = comparison.results["hmil"]
+    cost, violation = res.history["cost"], res.history["violation"]
+    assert cost.shape == (101,) and res.history["x"].shape == (101, 4)
+    feasible = violation == 0
+    assert np.all(np.diff(cost[feasible]) <= 0)
+    assert res.fun == cost[-1]
+    np.testing.assert_allclose(
+        res.history["x"][-1], [res.x.L, res.x.r, res.x.R, res.x.theta_opt_deg]
+    )
+    assert res.nfev == 500 * 101
+
+
+def test_fun_is_the_analysis_cost_of_the_best_design(comparison):
+    for res in comparison.results.values():
+        assert res.analysis.evaluation["cost"] == pytest.approx(res.fun, rel=1e-12)
+
+
+def test_per_sample_strategy_returns_one_optimum_per_window_sample(aug, comparison):
+    res = comparison.results["per-sample"]
+    ps = res.per_sample
+    n = aug.window("SSP_L").size
+    assert ps.optima.shape == (n, 4)
+    assert ps.optima_cost.shape == (n,)
+    assert 0 <= ps.representative < n
+    np.testing.assert_allclose(ps.optima[ps.representative, :3], [res.x.L, res.x.r, res.x.R])
+    # The mean of the optima falls between the two basins (MODEL.md §11).
+    assert ps.mean_violation > 0
+    assert np.all(ps.spread > 0)
+
+
+def test_same_seed_same_result_other_seed_other_swarm(aug):
+    kw = dict(strategy="hmil", particles=60, iterations=20, progress=False)
+    a = rw.optimize(aug, seed=3, **kw)
+    b = rw.optimize(aug, seed=3, **kw)
+    c = rw.optimize(aug, seed=4, **kw)
+    assert a.x == b.x and a.fun == b.fun
+    np.testing.assert_array_equal(a.history["cost"], b.history["cost"])
+    assert not np.array_equal(a.history["x"], c.history["x"])
+
+
+def test_extended_design_moves_the_attachment_points_within_bounds(aug):
+    res = rw.optimize(
+        aug, strategy="whole-gait", particles=100, iterations=30, extended=True, progress=False
+    )
+    for var, (lo, hi) in rw.EXTENDED_BOUNDS.items():
+        assert lo <= getattr(res.x, var) <= hi
+    assert res.history["x"].shape[1] == 7
+
+
+def test_progress_callback_sees_every_iteration_and_can_stop(aug):
+    seen = []
+
+    def progress(iteration, total, cost, violation, nfev):
+        seen.append((iteration, total))
+        return iteration < 5
+
+    with pytest.raises(KeyboardInterrupt):
+        rw.optimize(aug, particles=20, iterations=50, progress=progress)
+    assert seen == [(i, 50) for i in range(1, 6)]
+
+
+def test_weights_change_the_objective(aug):
+    kw = dict(strategy="hmil", particles=100, iterations=40, progress=False)
+    plain = rw.optimize(aug, **kw)
+    with_fx = rw.optimize(aug, weights={"fx": 10.0}, **kw)
+    assert with_fx.analysis.rms_horizontal_force < plain.analysis.rms_horizontal_force
+
+
+def test_comparison_table_has_a_row_per_design(comparison):
+    assert [r["design"] for r in comparison.rows] == [
+        "intuitive",
+        "per-sample",
+        "whole-gait",
+        "hmil",
+    ]
+    md = comparison.to_markdown()
+    assert md.count("\n") == 6 and "peak |Tm|" in md
+    csv = comparison.to_csv().splitlines()
+    assert len(csv) == 5 and csv[0].startswith("design,L,r,R")
