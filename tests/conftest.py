@@ -1,0 +1,32 @@
+"""Shared fixtures: the bundled models and walk, built once per test session."""
+
+from __future__ import annotations
+
+import pytest
+
+import robowalk
+from robowalk import datasets
+
+
+@pytest.fixture(scope="session")
+def subject01() -> robowalk.HumanModel:
+    """The default model: subject01.osim (spline knees read as ideal revolute knees)."""
+    return robowalk.HumanModel.default()
+
+
+@pytest.fixture(scope="session")
+def subject01_ideal() -> robowalk.HumanModel:
+    """subject01_ideal.osim: the same model written with constant knee centres."""
+    return robowalk.HumanModel.from_osim(datasets.path("subject01_ideal.osim"))
+
+
+@pytest.fixture(scope="session")
+def generic() -> robowalk.HumanModel:
+    """The generic gait10dof18musc.osim (75.16 kg, the paper's Table 1 model)."""
+    return robowalk.HumanModel.from_osim(datasets.GENERIC_MODEL)
+
+
+@pytest.fixture(scope="session")
+def walk_gait(subject01: robowalk.HumanModel) -> robowalk.Gait:
+    """The bundled walk with its measured GRF, through OpenSim's ID pipeline (6 Hz)."""
+    return robowalk.Gait.default(subject01)
