@@ -1,0 +1,1183 @@
+"""The ``robowalk`` command line: inverse dynamics, one design's analysis, the paper's
+three optimization strategies and their comparison (paper Table 6, Figures 13–20).
+
+Run ``robowalk --help`` or ``robowalk <command> --help``. Every command reads an OpenSim
+model, motion and ground reaction forces (the bundled subject01 walk by default) and
+writes one results folder, all or nothing: the folder is assembled in a temporary
+sibling and renamed into place at the end, so an error or Ctrl-C never leaves a
+half-written folder (and a previous one stays intact). Exit codes: 0 success, 2 bad
+input or usage, 130 interrupted.
+"""
+
+from __future__ import annotations
+
+import argparse
+import itertools
+import json
+import math
+import os
+import sys
+import textwrap
+import time
+import warnings
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+import robowalk
+from robowalk import datasets
+from robowalk.design import DEFAULT_BOUNDS, EXTENDED_BOUNDS, Design
+from robowalk.errors import ConfigError, RobowalkError
+from robowalk.gait import PHASES
+from robowalk.io.atomic import atomic_directory, atomic_write_text
+from robowalk.io.storage import read_storage
+
+__all__ = ["build_parser", "main"]
+
+PROG = "robowalk"
+STRATEGY_NAMES = ("hmil", "whole-gait", "per-sample")
+#: Paper figure numbers of each strategy's convergence and motor/force plots.
+_FIGURES = {
+    "per-sample": ("14", "15"),
+    "whole-gait": ("16", "17"),
+    "hmil": ("18", "19"),
+}
+_STRATEGY_LONG = {
+    "per-sample": "strategy 1, per sample (J₁)",
+    "whole-gait": "strategy 2, whole gait (J₂)",
+    "hmil": "strategy 3, human model in the loop (J₃)",
+}
+_THETA_ALIASES = ("theta", "theta_opt", "θopt", "thetaopt")
+_BUNDLED_REFERENCE_LABEL = "OpenSim (spline knee)"
+
+
+class _UsageError(Exception):
+    """A command line that argparse refused (reported on one line, exit 2)."""
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str) -> Any:
+        raise _UsageError(f"{message} (see '{self.prog} --help')")
+
+
+class _Formatter(argparse.RawDescriptionHelpFormatter):
+    def __init__(self, prog: str) -> None:
+        super().__init__(prog, max_help_position=30, width=min(100, _terminal_width()))
+
+
+def _terminal_width() -> int:
+    try:
+        return os.get_terminal_size().columns
+    except OSError:
+        return 100
+
+
+# -- argument types -----------------------------------------------------------------
+
+
+def _floats(text: str, what: str) -> list[float]:
+    parts = [p.strip() for p in text.split(",")]
+    try:
+        values = [float(p) for p in parts]
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f"{what} {text!r}: expected comma-separated numbers"
+        ) from None
+    if not all(math.isfinite(v) for v in values):
+        raise argparse.ArgumentTypeError(f"{what} {text!r}: numbers must be finite")
+    return values
+
+
+def parse_design(text: str) -> Design:
+    """``L,r,R,theta_opt_deg`` (m, m, m, degrees), or 7 numbers with the attachment
+    offsets ``o_dx,o_dy,e_dx`` (m) appended."""
+    values = _floats(text, "design")
+    if len(values) not in (4, 7):
+        raise argparse.ArgumentTypeError(
+            f"design {text!r}: expected 4 numbers L,r,R,theta_opt_deg (m, m, m, °) "
+            f"or 7 with o_dx,o_dy,e_dx (m); got {len(values)}"
+        )
+    names = ("L", "r", "R", "theta_opt_deg", "o_dx", "o_dy", "e_dx")
+    try:
+        return Design(**dict(zip(names, values, strict=False)))
+    except ConfigError as e:
+        raise argparse.ArgumentTypeError(f"design {text!r}: {e}") from None
+
+
+def parse_bound(text: str) -> tuple[str, tuple[float, float]]:
+    """``NAME=LO,HI`` for one design variable (L, r, R, o_dx, o_dy, e_dx in m;
+    theta_opt_deg in degrees)."""
+    name, sep, rest = text.partition("=")
+    name = name.strip()
+    valid = (*DEFAULT_BOUNDS, *EXTENDED_BOUNDS)
+    if not sep:
+        raise argparse.ArgumentTypeError(f"bound {text!r}: expected NAME=LO,HI, e.g. L=0.3,0.6")
+    if name in _THETA_ALIASES:
+        name = "theta_opt_deg"
+    if name not in valid:
+        raise argparse.ArgumentTypeError(
+            f"bound {text!r}: unknown design variable {name!r}; valid: {', '.join(valid)}"
+        )
+    values = _floats(rest, f"bound {name}")
+    if len(values) != 2:
+        raise argparse.ArgumentTypeError(f"bound {text!r}: expected two numbers LO,HI")
+    lo, hi = values
+    if not lo < hi:
+        raise argparse.ArgumentTypeError(
+            f"bound {text!r}: the lower bound {lo:g} must be below the upper bound {hi:g}"
+        )
+    if name in ("L", "r", "R") and lo <= 0:
+        raise argparse.ArgumentTypeError(f"bound {text!r}: lengths must stay positive (m)")
+    return name, (lo, hi)
+
+
+def parse_weights(text: str) -> tuple[float, ...]:
+    values = _floats(text, "weights")
+    if any(v < 0 for v in values):
+        raise argparse.ArgumentTypeError(f"weights {text!r}: weights must be ≥ 0")
+    return tuple(values)
+
+
+def parse_window(text: str) -> str | np.ndarray:
+    """A phase (``SSP_L``, ``SSP_R``, ``DSP``), ``SSP``, ``all``, or sample indices and
+    inclusive ranges (``10-37,85-111``)."""
+    if text in (*PHASES, "SSP", "all"):
+        return text
+    out: list[int] = []
+    try:
+        for part in text.split(","):
+            a, dash, b = part.strip().partition("-")
+            lo = int(a)
+            hi = int(b) if dash else lo
+            if hi < lo:
+                raise ValueError
+            out.extend(range(lo, hi + 1))
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f"window {text!r}: expected SSP_L, SSP_R, DSP, SSP, all, or sample ranges "
+            "like 10-37,85-111"
+        ) from None
+    if len(set(out)) != len(out):
+        raise argparse.ArgumentTypeError(f"window {text!r}: a sample appears twice")
+    return np.array(sorted(out), dtype=np.int64)
+
+
+def _positive_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"{value} must be ≥ 1")
+    return value
+
+
+def _nonnegative_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"{value} must be ≥ 0")
+    return value
+
+
+def _fraction(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+    if not (math.isfinite(value) and 0.0 <= value <= 1.0):
+        raise argparse.ArgumentTypeError(f"{text} must lie in [0, 1] (a fraction of body weight)")
+    return value
+
+
+def _finite(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"{text} must be finite")
+    return value
+
+
+def _seconds(text: str) -> float:
+    value = _finite(text)
+    if value <= 0:
+        raise argparse.ArgumentTypeError(f"{text} s must be positive")
+    return value
+
+
+# -- the parser ---------------------------------------------------------------------
+
+_MAIN_DESCRIPTION = """\
+Human-model-in-the-loop design of the RoboWalk bodyweight-support exoskeleton
+(Moosavian et al., RoboWalk: augmented human-robot mathematical modelling for design
+optimization). Sagittal-plane model of the user from OpenSim's own files.
+
+commands:
+  id        inverse dynamics of the walk with the measured ground forces (OpenSim's ID)
+  analyze   what one device design does to the user (paper Figures 13, 15, 19, 20)
+  optimize  one optimization strategy (paper Figures 14/16/18, Tables 3-5)
+  compare   the intuitive design and all three strategies (paper Table 6, Figures 13-20)
+
+Units: m, kg, s, N, N·m; angles in degrees on the command line; motor speed in rpm.
+Every command writes one folder (--out, default results/<command>) all or nothing.
+Exit codes: 0 success, 2 bad input or usage, 130 interrupted (Ctrl-C)."""
+
+_MAIN_EPILOG = """\
+examples:
+  robowalk compare                       # the paper's Table 6 on the bundled walk
+  robowalk id --out results/id           # OpenSim-comparable joint moments
+  robowalk analyze --design 0.44,0.46,0.30,34
+  robowalk optimize --strategy hmil --particles 200 --seed 1
+  robowalk <command> --help              # options of one command"""
+
+
+def _wrap(text: str, width: int = 90) -> str:
+    return textwrap.fill(" ".join(text.split()), width=width)
+
+
+def _common(parser: argparse.ArgumentParser, command: str) -> None:
+    group = parser.add_argument_group("input and output")
+    group.add_argument(
+        "--model",
+        metavar="PATH",
+        type=Path,
+        default=datasets.DEFAULT_MODEL,
+        help="OpenSim model (.osim, planar subset: PinJoints about z, a planar "
+        "ground-pelvis joint); default: the bundled subject01.osim "
+        "(gait10dof18musc scaled to the walk's subject, 72.6 kg)",
+    )
+    group.add_argument(
+        "--motion",
+        metavar="PATH",
+        type=Path,
+        default=datasets.WALK_MOTION,
+        help="coordinates over time (.mot/.sto, e.g. OpenSim's IK output; degrees when its "
+        "header says inDegrees=yes); default: the bundled subject01 walk "
+        "(two gait cycles, 151 frames at 60 Hz)",
+    )
+    group.add_argument(
+        "--grf",
+        metavar="PATH",
+        default=None,
+        help="ground reaction forces as an OpenSim ExternalLoads .xml (its datafile holds "
+        "forces in N, points in m); 'none' for none (gait phases then come from the "
+        "kinematics); default: the bundled walk's GRF when --motion is the bundled walk, "
+        "otherwise none",
+    )
+    group.add_argument(
+        "--lowpass",
+        metavar="HZ",
+        type=_finite,
+        default=6.0,
+        help="low-pass cut-off applied to the coordinates before differentiating, in Hz "
+        "(OpenSim's InverseDynamicsTool pipeline; ≤ 0: no filter) (default: %(default)s Hz)",
+    )
+    group.add_argument(
+        "--out",
+        metavar="DIR",
+        type=Path,
+        default=Path("results") / command,
+        help="results folder, replaced as a whole when the run completes (default: %(default)s)",
+    )
+    group.add_argument(
+        "-q",
+        "--quiet",
+        action="store_true",
+        default=argparse.SUPPRESS,
+        help="no progress bars",
+    )
+
+
+def _device_options(parser: argparse.ArgumentParser) -> argparse._ArgumentGroup:
+    group = parser.add_argument_group("device and window")
+    group.add_argument(
+        "--p",
+        metavar="FRACTION",
+        type=_fraction,
+        default=0.33,
+        help="fraction of the user's body weight the seat carries in single support "
+        "(the paper's 33%% felt-weight reduction) (default: %(default)s)",
+    )
+    group.add_argument(
+        "--window",
+        metavar="WINDOW",
+        type=parse_window,
+        default="SSP_L",
+        help="samples analysed/optimized: SSP_L (left single support, the paper's), SSP_R, "
+        "SSP (both), DSP, all, or sample indices/ranges like 10-37,85-111 "
+        "(default: SSP_L)",
+    )
+    return group
+
+
+def _search_options(parser: argparse.ArgumentParser, weights: bool) -> None:
+    group = parser.add_argument_group("search (particle swarm)")
+    group.add_argument(
+        "--particles",
+        metavar="N",
+        type=_positive_int,
+        default=500,
+        help="swarm size (default: %(default)s, the paper's)",
+    )
+    group.add_argument(
+        "--iterations",
+        metavar="N",
+        type=_positive_int,
+        default=100,
+        help="PSO iterations for whole-gait and hmil (default: %(default)s)",
+    )
+    group.add_argument(
+        "--iterations-per-sample",
+        metavar="N",
+        type=_positive_int,
+        default=20,
+        help="per-sample strategy: iterations at each window sample, the swarm carried "
+        "over from the previous sample (default: %(default)s)",
+    )
+    group.add_argument(
+        "--seed",
+        metavar="N",
+        type=_nonnegative_int,
+        default=0,
+        help="random seed; the same seed gives the same result on any number of threads "
+        "(default: %(default)s)",
+    )
+    group.add_argument(
+        "--bound",
+        metavar="NAME=LO,HI",
+        type=parse_bound,
+        action="append",
+        default=[],
+        help="override one variable's search range (repeatable): L, r, R in m "
+        "(defaults 0.25-0.65, 0.25-0.75, 0.15-0.55), theta_opt_deg in degrees (10-50); "
+        "with --extended also o_dx, o_dy (±0.10 m), e_dx (-0.05-0.15 m)",
+    )
+    if weights:
+        group.add_argument(
+            "--weights",
+            metavar="W1,W2,...",
+            type=parse_weights,
+            default=None,
+            help="cost weights in the paper's order: whole-gait/per-sample J = w1 Fx² + "
+            "w2 Tm,stance² (default 1,1); hmil J₃ = w1 (τ²knee,R + τ²knee,L) + w2 Tm,L² + "
+            "w3 Tm,R² + w4 Fx² (default 1,1,1,0); forces in N, torques in N·m",
+        )
+    group.add_argument(
+        "--extended",
+        action="store_true",
+        help="also optimize the attachment points: O's offset (o_dx, o_dy, m) in the pelvis "
+        "frame and E's offset along the foot (e_dx, m) (MODEL.md §12)",
+    )
+    group.add_argument(
+        "--time-budget",
+        metavar="S",
+        type=_seconds,
+        default=None,
+        help="stop each optimization after this many seconds (default: no limit)",
+    )
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The ``robowalk`` argument parser (subcommands id, analyze, optimize, compare)."""
+    parser = _Parser(
+        prog=PROG,
+        description=_MAIN_DESCRIPTION,
+        epilog=_MAIN_EPILOG,
+        formatter_class=_Formatter,
+    )
+    parser.add_argument("--version", action="version", version=f"{PROG} {robowalk.__version__}")
+    parser.add_argument("-q", "--quiet", action="store_true", help="no progress bars")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+
+    p = sub.add_parser(
+        "id",
+        help="inverse dynamics with the measured ground forces",
+        formatter_class=_Formatter,
+        description=_wrap(
+            "Inverse dynamics (RNEA) of the walk with the measured ground reaction "
+            "forces, laid out like OpenSim's InverseDynamicsTool: generalized forces in N·m "
+            "(rotations) and N (the pelvis translations; the three pelvis entries are the "
+            "residuals). Coordinates go through OpenSim's own filter and spline pipeline, so "
+            "the numbers are comparable with OpenSim's."
+        ),
+        epilog="writes:\n"
+        "  inverse_dynamics.sto  OpenSim storage, OpenSim's column names "
+        "(knee_angle_r_moment, ...)\n"
+        "  joint_moments.png     every coordinate over time, single support shaded, "
+        "the reference dashed\n"
+        "prints the peak |moment| of every coordinate (and the RMS difference to the "
+        "reference).",
+    )
+    _common(p, "id")
+    p.add_argument(
+        "--reference",
+        metavar="PATH",
+        default=None,
+        help="an OpenSim inverse-dynamics .sto to overlay dashed and compare to, matched by "
+        "column name; 'none' for none; default: OpenSim's own result for the bundled walk "
+        "when the model, motion and GRF are the bundled ones (computed with the spline "
+        "knee, so knee moments differ by up to ~4 N·m)",
+    )
+
+    p = sub.add_parser(
+        "analyze",
+        help="what one design does to the user",
+        formatter_class=_Formatter,
+        description=_wrap(
+            "Simulates the user and one RoboWalk design together over a window: "
+            "motor torque Tm (N·m) and speed (rpm), the disturbing horizontal force Fx (N), "
+            "and the user's knee torques (N·m) and bone-on-bone knee forces (N) with and "
+            "without the robot."
+        ),
+        epilog="writes:\n"
+        "  analysis.csv, analysis.sto  every per-sample series (SI units; _l/_r columns)\n"
+        "  summary.json                the headline numbers\n"
+        "  knee_force.png    paper Fig. 13: knee joint force with and without RoboWalk\n"
+        "  motor_and_fx.png  paper Figs. 15/17: motor torque Tm and horizontal force Fx\n"
+        "  knee_torque.png   paper Fig. 19: knee torque without robot, intuitive, this design\n"
+        "  speed_torque.png  paper Fig. 20: |Tm| against |motor speed| in single support",
+    )
+    _common(p, "analyze")
+    group = _device_options(p)
+    group.add_argument(
+        "--design",
+        metavar="L,r,R,THETA",
+        type=parse_design,
+        default=Design.intuitive(),
+        help="the design: L (O to robot knee, m), r (lower link, m), R (rail arc radius, m), "
+        "theta_opt (degrees); append o_dx,o_dy,e_dx (m) to move the attachment points "
+        "(default: the paper's intuitive design 0.55,0.55,0.20,30)",
+    )
+
+    p = sub.add_parser(
+        "optimize",
+        help="one of the paper's optimization strategies",
+        formatter_class=_Formatter,
+        description=_wrap(
+            "Searches L, r, R (m) and theta_opt (°) with a deterministic particle "
+            "swarm under the constraints of docs/MODEL.md §9 (the robot reaches the user, LL₁ ≥ "
+            "0.20 m, robot knee ≥ 15° from full extension, stance |Tm| ≥ 8 N·m). Strategies: "
+            "hmil (the human model in the loop, J₃: knee torques and motor torques), "
+            "whole-gait (J₂: Fx and stance Tm over the window), per-sample (J₁ at each "
+            "sample, warm-started; reports the optimum per sample, their mean and a "
+            "representative)."
+        ),
+        epilog="writes:\n"
+        "  result.json       best design (m, °), LL₁/LL₂ (m), cost, violation, RMS terms\n"
+        "                    (N, N·m), evaluations, wall time, seed, message\n"
+        "  history.csv       best cost, violation and design per iteration\n"
+        "  optima.csv        per-sample only: the optimum at every window sample\n"
+        "  convergence.png   paper Fig. 16 (whole-gait), 18 (hmil), 14 (per-sample)\n"
+        "  the best design's analysis, as 'robowalk analyze' writes it",
+    )
+    _common(p, "optimize")
+    p.add_argument(
+        "--strategy",
+        choices=STRATEGY_NAMES,
+        default="hmil",
+        help="hmil (strategy 3, J₃), whole-gait (2, J₂) or per-sample (1, J₁) "
+        "(default: %(default)s)",
+    )
+    _device_options(p)
+    _search_options(p, weights=True)
+
+    p = sub.add_parser(
+        "compare",
+        help="the intuitive design and all three strategies (paper Table 6)",
+        formatter_class=_Formatter,
+        description=_wrap(
+            "Runs the intuitive design and the three strategies on the same "
+            "augmented model and tabulates them (the paper's Table 6): design (m, °), LL₁/LL₂ "
+            "(m), peak |Tm| (N·m) and the motor speed there (rpm), RMS stance Tm (N·m), mean "
+            "|knee torque| with and without the robot (N·m), RMS Fx (N), feasibility, time "
+            "(s), evaluations. With no options: the bundled walk at the paper's size "
+            "(500 particles, 100 iterations, 20 per sample), in seconds."
+        ),
+        epilog="writes:\n"
+        "  table.md, table.csv, comparison.json   the comparison\n"
+        "  convergence_per-sample.png  paper Fig. 14\n"
+        "  convergence_whole-gait.png  paper Fig. 16\n"
+        "  convergence_hmil.png        paper Fig. 18\n"
+        "  knee_torque.png             paper Fig. 19, every design\n"
+        "  speed_torque.png            paper Fig. 20, every design\n"
+        "  <design>/                   each design's analysis (as 'robowalk analyze'), "
+        "result.json and history.csv",
+    )
+    _common(p, "compare")
+    _device_options(p)
+    _search_options(p, weights=False)
+    p.add_argument(
+        "--strategies",
+        metavar="NAMES",
+        default=",".join(("per-sample", "whole-gait", "hmil")),
+        help="comma-separated subset of per-sample, whole-gait, hmil (default: %(default)s)",
+    )
+    return parser
+
+
+# -- inputs -------------------------------------------------------------------------
+
+
+def _same_file(a: str | os.PathLike[str], b: str | os.PathLike[str]) -> bool:
+    try:
+        return Path(a).resolve() == Path(b).resolve()
+    except OSError:
+        return False
+
+
+def _grf_path(args: argparse.Namespace) -> Path | None:
+    if args.grf is None:
+        return datasets.WALK_GRF if _same_file(args.motion, datasets.WALK_MOTION) else None
+    if str(args.grf).lower() == "none":
+        return None
+    return Path(args.grf)
+
+
+def _load(args: argparse.Namespace) -> tuple[robowalk.HumanModel, robowalk.Gait, Path | None]:
+    model = robowalk.HumanModel.from_osim(args.model)
+    grf = _grf_path(args)
+    gait = robowalk.Gait.from_opensim(args.motion, grf, model=model, lowpass_hz=args.lowpass)
+    return model, gait, grf
+
+
+def _inputs(args: argparse.Namespace, grf: Path | None) -> dict[str, Any]:
+    return {
+        "model": str(args.model),
+        "motion": str(args.motion),
+        "grf": None if grf is None else str(grf),
+        "lowpass_hz": args.lowpass,
+    }
+
+
+def _bounds(args: argparse.Namespace) -> dict[str, tuple[float, float]]:
+    given = dict(args.bound)
+    extended_only = [n for n in given if n in EXTENDED_BOUNDS]
+    if extended_only and not args.extended:
+        raise ConfigError(
+            f"--bound {extended_only[0]}=...: the attachment offsets are only searched "
+            "with --extended"
+        )
+    return given
+
+
+def _effective_bounds(args: argparse.Namespace) -> dict[str, tuple[float, float]]:
+    table = dict(DEFAULT_BOUNDS)
+    if args.extended:
+        table.update(EXTENDED_BOUNDS)
+    table.update(dict(args.bound))
+    return table
+
+
+def _window_text(window: Any) -> str | list[int]:
+    return window if isinstance(window, str) else [int(i) for i in window]
+
+
+def _leg_for(analysis: robowalk.Analysis) -> str | None:
+    """The leg whose stance the figures show: left if the window holds left single
+    support (the paper's), else right if it holds right single support, else None."""
+    phases = set(np.asarray(analysis.phase).tolist())
+    if "SSP_L" in phases:
+        return "left"
+    if "SSP_R" in phases:
+        return "right"
+    return None
+
+
+def _speed_torque(plots: Any, analyses: Mapping[str, Any], leg: str | None, path: Path) -> None:
+    """Paper Fig. 20, or a note when the window holds no single support (no motor work)."""
+    if leg is None:
+        print(
+            f"{PROG}: note: {path.name} not written: the window has no single-support "
+            "sample (the motor does no work in double support)",
+            file=sys.stderr,
+        )
+        return
+    plots.save(plots.speed_torque(analyses, leg=leg), path)
+
+
+# -- output helpers -----------------------------------------------------------------
+
+
+def _jsonable(value: Any) -> Any:
+    if isinstance(value, Mapping):
+        return {str(k): _jsonable(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_jsonable(v) for v in value]
+    if isinstance(value, np.ndarray):
+        return _jsonable(value.tolist())
+    if isinstance(value, (bool, np.bool_)):
+        return bool(value)
+    if isinstance(value, (int, np.integer)):
+        return int(value)
+    if isinstance(value, (float, np.floating)):
+        v = float(value)
+        return v if math.isfinite(v) else None
+    if isinstance(value, Path):
+        return str(value)
+    if isinstance(value, Design):
+        return _design_dict(value)
+    return value
+
+
+def _write_json(path: Path, data: Any) -> None:
+    atomic_write_text(path, json.dumps(_jsonable(data), indent=2, ensure_ascii=False) + "\n")
+
+
+def _design_dict(design: Design, extended: bool | None = None) -> dict[str, float]:
+    out = {
+        "L": design.L,
+        "r": design.r,
+        "R": design.R,
+        "theta_opt_deg": design.theta_opt_deg,
+    }
+    if extended or (extended is None and design.extended):
+        out.update(o_dx=design.o_dx, o_dy=design.o_dy, e_dx=design.e_dx)
+    out.update(LL1=design.LL1, LL2=design.LL2)
+    return out
+
+
+def _csv(header: Sequence[str], rows: Sequence[Sequence[Any]]) -> str:
+    def cell(v: Any) -> str:
+        if isinstance(v, (float, np.floating)):
+            return repr(float(v))
+        return str(v)
+
+    lines = [",".join(header)]
+    lines += [",".join(cell(v) for v in row) for row in rows]
+    return "\n".join(lines) + "\n"
+
+
+def _save_analysis(analysis: robowalk.Analysis, folder: Path) -> None:
+    """analysis.csv, analysis.sto and summary.json into ``folder`` (which may already hold
+    other files): :meth:`Analysis.save` into a scratch subfolder, then moved up."""
+    scratch = folder / ".analysis.tmp"
+    analysis.save(scratch)
+    for f in scratch.iterdir():
+        os.replace(f, folder / f.name)
+    scratch.rmdir()
+
+
+def _history_csv(result: robowalk.OptimizeResult, window: np.ndarray, ips: int) -> str:
+    hist = result.history
+    xs = np.asarray(hist["x"])
+    names = list(result.variables) or ["L", "r", "R", "theta_opt_deg"][: xs.shape[1]]
+    fields = [k for k in hist if k != "x"]
+    per_sample = result.strategy == "per-sample" and xs.shape[0] <= window.size * ips
+    header = ["iteration", *(["window_position", "sample"] if per_sample else []), *fields, *names]
+    rows = []
+    for i in range(xs.shape[0]):
+        extra: list[Any] = []
+        if per_sample:
+            pos = i // ips
+            extra = [pos, int(window[pos])]
+        rows.append([i, *extra, *(float(hist[f][i]) for f in fields), *xs[i].tolist()])
+    return _csv(header, rows)
+
+
+def _optima_csv(result: robowalk.OptimizeResult) -> str:
+    ps = result.per_sample
+    a = result.analysis
+    names = list(result.variables) or ["L", "r", "R", "theta_opt_deg"]
+    header = ["window_position", "sample", "time", "phase", *names, "J1", "violation"]
+    rows = [
+        [
+            i,
+            int(a.window[i]),
+            float(a.time[i]),
+            str(a.phase[i]),
+            *ps.optima[i].tolist(),
+            float(ps.optima_cost[i]),
+            float(ps.optima_violation[i]),
+        ]
+        for i in range(ps.optima.shape[0])
+    ]
+    return _csv(header, rows)
+
+
+def _result_dict(
+    result: robowalk.OptimizeResult, settings: Mapping[str, Any], extended: bool
+) -> dict[str, Any]:
+    out: dict[str, Any] = {
+        "strategy": result.strategy,
+        "design": _design_dict(result.x, extended),
+        "fun": result.fun,
+        "violation": result.violation,
+        "success": result.success,
+        "terms_rms": result.terms,
+        "nfev": result.nfev,
+        "nit": result.nit,
+        "wall_time_s": result.wall_time,
+        "seed": result.seed,
+        "message": result.message,
+        "summary": result.analysis.summary(),
+        "settings": dict(settings),
+    }
+    ps = result.per_sample
+    if ps is not None:
+        rep = int(ps.representative)
+        names = list(result.variables) or ["L", "r", "R", "theta_opt_deg"]
+        out["per_sample"] = {
+            "representative": {
+                "window_position": rep,
+                "sample": int(result.analysis.window[rep]),
+                "time_s": float(result.analysis.time[rep]),
+                "design": dict(zip(names, ps.optima[rep].tolist(), strict=True)),
+            },
+            "mean": _design_dict(ps.mean, extended),
+            "mean_cost": ps.mean_cost,
+            "mean_violation": ps.mean_violation,
+            "spread_std": dict(zip(names, ps.spread.tolist(), strict=True)),
+        }
+    return out
+
+
+def _headline(a: robowalk.Analysis, indent: str = "  ") -> list[str]:
+    s = a.summary()
+
+    def f(v: Any, fmt: str) -> str:
+        return "n/a" if v is None or not math.isfinite(v) else format(v, fmt)
+
+    return [
+        f"{indent}peak |Tm|          {f(s['peak_motor_torque'], '.1f')} N·m at "
+        f"{f(s['speed_at_peak_torque_rpm'], '.1f')} rpm",
+        f"{indent}RMS stance Tm      {f(s['rms_motor_torque'], '.1f')} N·m",
+        f"{indent}RMS Fx             {f(s['rms_horizontal_force'], '.1f')} N",
+        f"{indent}mean |knee torque| left {f(s['mean_knee_torque_left'], '.2f')} N·m with, "
+        f"{f(s['mean_knee_torque_left_without'], '.2f')} without; right "
+        f"{f(s['mean_knee_torque_right'], '.2f')} with, "
+        f"{f(s['mean_knee_torque_right_without'], '.2f')} without",
+        f"{indent}mean knee force    left {f(s['mean_knee_force_left'], '.1f')} N with, "
+        f"{f(s['mean_knee_force_left_without'], '.1f')} without; right "
+        f"{f(s['mean_knee_force_right'], '.1f')} with, "
+        f"{f(s['mean_knee_force_right_without'], '.1f')} without",
+        f"{indent}samples            {int(np.sum(a.reachable))} of {s['samples']} reachable, "
+        f"{s['feasible_samples']} feasible",
+    ]
+
+
+def _wrote(out: Path) -> None:
+    files = sorted(p.name + ("/" if p.is_dir() else "") for p in Path(out).iterdir())
+    print(f"wrote {out}{os.sep}: {', '.join(files)}")
+
+
+def _t(seconds: float) -> str:
+    """A time to the millisecond, without a "-0.000"."""
+    return f"{round(float(seconds), 3) + 0.0:.3f}"
+
+
+def _window_line(a: robowalk.Analysis, window: Any) -> str:
+    idx = np.asarray(a.window)
+    breaks = np.flatnonzero(np.diff(idx) != 1) + 1
+    edges = [0, *breaks.tolist(), idx.size]
+    spans = ", ".join(
+        f"{_t(a.time[lo])}–{_t(a.time[hi - 1])} s" for lo, hi in itertools.pairwise(edges)
+    )
+    name = window if isinstance(window, str) else "samples"
+    return f"window {name}: {idx.size} samples ({spans})"
+
+
+# -- id -----------------------------------------------------------------------------
+
+
+def _cmd_id(args: argparse.Namespace) -> int:
+    import robowalk.plots as plots
+
+    model, gait, grf = _load(args)
+    if grf is None:
+        raise ConfigError(
+            "robowalk id needs measured ground forces: give --grf PATH (an OpenSim "
+            "ExternalLoads .xml)"
+        )
+    result = robowalk.inverse_dynamics(model, gait)
+    reference, ref_label = _reference(args, grf)
+    fig = plots.joint_moments(
+        result, reference, model, gait=gait, reference_label=ref_label or "reference"
+    )
+    with atomic_directory(args.out) as tmp:
+        result.save_sto(tmp / "inverse_dynamics.sto")
+        plots.save(fig, tmp / "joint_moments.png")
+    print(
+        f"inverse dynamics of {model.name} ({model.total_mass:.2f} kg), {gait.n_samples} "
+        f"samples, {_t(gait.time[0])}–{_t(gait.time[-1])} s, measured ground forces"
+    )
+    head = f"  {'column':<26} {'peak |τ|':>12} {'at':>9}"
+    if reference is not None:
+        head += f"   RMS difference to {ref_label or 'reference'}"
+    print(head)
+    for j, label in enumerate(result.labels):
+        unit = "N" if label.endswith("_force") else "N·m"
+        k = int(np.argmax(np.abs(result.tau[:, j])))
+        line = f"  {label:<26} {abs(result.tau[k, j]):8.1f} {unit:<3} {result.time[k]:7.3f} s"
+        if reference is not None:
+            diff = _rms_difference(result.time, result.tau[:, j], reference, label)
+            line += "   " + ("n/a" if diff is None else f"{diff:8.2f} {unit}")
+        print(line)
+    _wrote(args.out)
+    return 0
+
+
+def _reference(args: argparse.Namespace, grf: Path | None) -> tuple[Any, str | None]:
+    ref = args.reference
+    if ref is not None and str(ref).lower() == "none":
+        return None, None
+    if ref is None:
+        bundled = (
+            _same_file(args.model, datasets.DEFAULT_MODEL)
+            and _same_file(args.motion, datasets.WALK_MOTION)
+            and grf is not None
+            and _same_file(grf, datasets.WALK_GRF)
+        )
+        if not bundled:
+            return None, None
+        return read_storage(datasets.WALK_ID_REFERENCE), _BUNDLED_REFERENCE_LABEL
+    return read_storage(ref), Path(ref).name
+
+
+def _rms_difference(
+    time_: np.ndarray, values: np.ndarray, reference: Any, label: str
+) -> float | None:
+    if not reference.has(label):
+        return None
+    t_ref = np.asarray(reference.time)
+    y_ref = np.asarray(reference.column(label))
+    inside = (time_ >= t_ref[0] - 1e-9) & (time_ <= t_ref[-1] + 1e-9)
+    if not inside.any():
+        return None
+    y = np.interp(time_[inside], t_ref, y_ref)
+    return float(np.sqrt(np.mean((values[inside] - y) ** 2)))
+
+
+# -- analyze ------------------------------------------------------------------------
+
+
+def _design_label(design: Design) -> str:
+    return f"design {design.L:.2f}, {design.r:.2f}, {design.R:.2f} m, {design.theta_opt_deg:.0f}°"
+
+
+def _write_design_figures(
+    plots: Any,
+    folder: Path,
+    analysis: robowalk.Analysis,
+    intuitive: robowalk.Analysis | None,
+    name: str,
+    leg: str | None,
+    motor_title: str | None = None,
+) -> None:
+    plots.save(plots.knee_force(analysis), folder / "knee_force.png")
+    plots.save(
+        plots.motor_and_horizontal_force(analysis, title=motor_title), folder / "motor_and_fx.png"
+    )
+    analyses = {name: analysis} if intuitive is None else {"intuitive": intuitive, name: analysis}
+    plots.save(plots.knee_torque(analyses, leg=leg or "left"), folder / "knee_torque.png")
+    _speed_torque(plots, analyses, leg, folder / "speed_torque.png")
+
+
+def _cmd_analyze(args: argparse.Namespace) -> int:
+    import robowalk.plots as plots
+
+    model, gait, _grf = _load(args)
+    aug = robowalk.AugmentedModel(model, gait, args.p)
+    design: Design = args.design
+    analysis = robowalk.analyze(aug, design=design, window=args.window)
+    is_intuitive = design == Design.intuitive()
+    intuitive = None if is_intuitive else robowalk.analyze(aug, window=args.window)
+    name = "intuitive" if is_intuitive else _design_label(design)
+    leg = _leg_for(analysis)
+    with atomic_directory(args.out) as tmp:
+        _save_analysis(analysis, tmp)
+        _write_design_figures(plots, tmp, analysis, intuitive, name, leg)
+    print(f"design {design}  (LL₁ {design.LL1:.3f} m, LL₂ {design.LL2:.3f} m)")
+    print(_window_line(analysis, args.window) + f", p = {args.p:g}")
+    print("\n".join(_headline(analysis)))
+    _wrote(args.out)
+    return 0
+
+
+# -- optimize -----------------------------------------------------------------------
+
+
+def _settings(args: argparse.Namespace, **extra: Any) -> dict[str, Any]:
+    return {
+        "particles": args.particles,
+        "iterations": args.iterations,
+        "iterations_per_sample": args.iterations_per_sample,
+        "seed": args.seed,
+        "p": args.p,
+        "window": _window_text(args.window),
+        "bounds": _effective_bounds(args),
+        "extended": args.extended,
+        "time_budget_s": args.time_budget,
+        **extra,
+    }
+
+
+def _write_result_files(
+    plots: Any,
+    folder: Path,
+    result: robowalk.OptimizeResult,
+    settings: Mapping[str, Any],
+    args: argparse.Namespace,
+    convergence_name: str | None,
+) -> None:
+    window = np.asarray(result.analysis.window)
+    _write_json(folder / "result.json", _result_dict(result, settings, args.extended))
+    atomic_write_text(
+        folder / "history.csv", _history_csv(result, window, args.iterations_per_sample)
+    )
+    if result.per_sample is not None:
+        atomic_write_text(folder / "optima.csv", _optima_csv(result))
+    if convergence_name is not None:
+        fig = plots.convergence(result, bounds=_effective_bounds(args))
+        plots.save(fig, folder / convergence_name)
+
+
+def _motor_title(strategy: str, design: Design) -> str:
+    fig = _FIGURES[strategy][1]
+    what = _STRATEGY_LONG[strategy]
+    paper = f" (paper Fig. {fig})" if fig in ("15", "17") else ""
+    return f"Motor torque and horizontal force, {what}{paper}\n{design}"
+
+
+def _cmd_optimize(args: argparse.Namespace) -> int:
+    import robowalk.plots as plots
+
+    bounds = _bounds(args)
+    model, gait, grf = _load(args)
+    aug = robowalk.AugmentedModel(model, gait, args.p)
+    result = robowalk.optimize(
+        aug,
+        strategy=args.strategy,
+        particles=args.particles,
+        iterations=args.iterations,
+        seed=args.seed,
+        bounds=bounds or None,
+        weights=args.weights,
+        window=args.window,
+        progress=not args.quiet,
+        iterations_per_sample=args.iterations_per_sample,
+        extended=args.extended,
+        time_budget=args.time_budget,
+    )
+    intuitive = robowalk.analyze(aug, window=args.window)
+    settings = _settings(args, strategy=args.strategy, weights=args.weights)
+    settings["inputs"] = _inputs(args, grf)
+    leg = _leg_for(result.analysis)
+    with atomic_directory(args.out) as tmp:
+        _save_analysis(result.analysis, tmp)
+        _write_result_files(plots, tmp, result, settings, args, "convergence.png")
+        _write_design_figures(
+            plots,
+            tmp,
+            result.analysis,
+            intuitive,
+            args.strategy,
+            leg,
+            motor_title=_motor_title(args.strategy, result.x),
+        )
+    _print_result(result)
+    _wrote(args.out)
+    return 0
+
+
+def _print_result(result: robowalk.OptimizeResult) -> None:
+    x = result.x
+    print(f"{_STRATEGY_LONG[result.strategy]}: {result.message}")
+    print(f"  best design  {x}  (LL₁ {x.LL1:.3f} m, LL₂ {x.LL2:.3f} m)")
+    print(f"  cost {result.fun:.6g}, violation {result.violation:.3g}")
+    terms = ", ".join(
+        f"{k.removeprefix('rms_')} {v:.2f}" for k, v in result.terms.items() if math.isfinite(v)
+    )
+    print(f"  RMS terms    {terms} (N, N·m)")
+    print(
+        f"  {result.nfev} evaluations, {result.nit} iterations, {result.wall_time:.3f} s, "
+        f"seed {result.seed}"
+    )
+    ps = result.per_sample
+    if ps is not None:
+        rep = int(ps.representative)
+        state = "feasible" if ps.mean_violation == 0 else f"violation {ps.mean_violation:.3g}"
+        print(
+            f"  representative: window sample {rep} (t = {result.analysis.time[rep]:.3f} s); "
+            f"mean of the optima {ps.mean} ({state})"
+        )
+    print("\n".join(_headline(result.analysis)))
+
+
+# -- compare ------------------------------------------------------------------------
+
+
+def _strategies(text: str) -> tuple[str, ...]:
+    names = tuple(s.strip() for s in text.split(",") if s.strip())
+    unknown = [s for s in names if s not in STRATEGY_NAMES]
+    if unknown or not names:
+        raise ConfigError(
+            f"--strategies {text!r}: expected a comma-separated subset of "
+            "per-sample, whole-gait, hmil"
+        )
+    return names
+
+
+def _cmd_compare(args: argparse.Namespace) -> int:
+    import robowalk.plots as plots
+
+    start = time.perf_counter()
+    strategies = _strategies(args.strategies)
+    bounds = _bounds(args)
+    model, gait, grf = _load(args)
+    extra: dict[str, Any] = {}
+    if bounds:
+        extra["bounds"] = bounds
+    if args.extended:
+        extra["extended"] = True
+    if args.time_budget is not None:
+        extra["time_budget"] = args.time_budget
+    comparison = robowalk.compare(
+        model,
+        gait,
+        particles=args.particles,
+        iterations=args.iterations,
+        seed=args.seed,
+        p=args.p,
+        window=args.window,
+        progress=not args.quiet,
+        iterations_per_sample=args.iterations_per_sample,
+        strategies=strategies,
+        **extra,
+    )
+    leg = _leg_for(comparison.intuitive)
+    settings = _settings(args, strategies=list(strategies))
+    settings["inputs"] = _inputs(args, grf)
+    analyses = {"intuitive": comparison.intuitive}
+    analyses.update({name: r.analysis for name, r in comparison.results.items()})
+    markdown = comparison.to_markdown()
+    with atomic_directory(args.out) as tmp:
+        atomic_write_text(tmp / "table.md", markdown)
+        atomic_write_text(tmp / "table.csv", comparison.to_csv())
+        intuitive_dir = tmp / "intuitive"
+        intuitive_dir.mkdir()
+        _save_analysis(comparison.intuitive, intuitive_dir)
+        plots.save(plots.knee_force(comparison.intuitive), intuitive_dir / "knee_force.png")
+        plots.save(
+            plots.motor_and_horizontal_force(
+                comparison.intuitive,
+                title=f"Motor torque and horizontal force, intuitive design\n"
+                f"{comparison.intuitive.design}",
+            ),
+            intuitive_dir / "motor_and_fx.png",
+        )
+        for name, result in comparison.results.items():
+            folder = tmp / name
+            folder.mkdir()
+            _save_analysis(result.analysis, folder)
+            _write_result_files(plots, folder, result, settings, args, None)
+            plots.save(plots.knee_force(result.analysis), folder / "knee_force.png")
+            plots.save(
+                plots.motor_and_horizontal_force(
+                    result.analysis, title=_motor_title(name, result.x)
+                ),
+                folder / "motor_and_fx.png",
+            )
+            fig = plots.convergence(result, bounds=_effective_bounds(args))
+            plots.save(fig, tmp / f"convergence_{name}.png")
+        plots.save(plots.knee_torque(analyses, leg=leg or "left"), tmp / "knee_torque.png")
+        _speed_torque(plots, analyses, leg, tmp / "speed_torque.png")
+        total = time.perf_counter() - start
+        _write_json(
+            tmp / "comparison.json",
+            {
+                "rows": comparison.rows,
+                "results": {
+                    name: _result_dict(r, settings, args.extended)
+                    for name, r in comparison.results.items()
+                },
+                "intuitive": comparison.intuitive.summary(),
+                "settings": settings,
+                "total_time_s": total,
+                "robowalk_version": robowalk.__version__,
+            },
+        )
+    total = time.perf_counter() - start
+    print(markdown, end="")
+    optimizer_time = sum(r.wall_time for r in comparison.results.values())
+    print(
+        f"\ntotal time {total:.2f} s (optimizers {optimizer_time:.2f} s; {args.particles} "
+        f"particles, {args.iterations} iterations, {args.iterations_per_sample} per sample, "
+        f"seed {args.seed})"
+    )
+    _wrote(args.out)
+    return 0
+
+
+# -- main ---------------------------------------------------------------------------
+
+_COMMANDS = {
+    "id": _cmd_id,
+    "analyze": _cmd_analyze,
+    "optimize": _cmd_optimize,
+    "compare": _cmd_compare,
+}
+
+
+def _error(message: str) -> int:
+    text = " ".join(str(message).split())
+    print(f"{PROG}: error: {text}", file=sys.stderr)
+    return 2
+
+
+def _show_warning(message: Any, category: Any, *_: Any, **__: Any) -> None:
+    print(f"{PROG}: warning: {message}", file=sys.stderr)
+
+
+def _isatty(stream: Any) -> bool:
+    try:
+        return bool(stream.isatty())
+    except (AttributeError, ValueError):
+        return False
+
+
+def _use_agg() -> None:
+    """Render off-screen, unless the caller's pyplot already runs (e.g. in a notebook)."""
+    if "matplotlib.pyplot" not in sys.modules:
+        import matplotlib
+
+        matplotlib.use("Agg")
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Runs the ``robowalk`` command line; returns the exit code (0, 2 or 130)."""
+    parser = build_parser()
+    try:
+        try:
+            args = parser.parse_args(argv)
+        except _UsageError as e:
+            return _error(str(e))
+        except SystemExit as e:  # --help, --version
+            return e.code if isinstance(e.code, int) else 0
+        if args.command is None:
+            parser.print_help(sys.stderr)
+            return 2
+        # progress bars only on a terminal (a redirected stderr would fill with them)
+        args.quiet = bool(getattr(args, "quiet", False)) or not _isatty(sys.stderr)
+        _use_agg()
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)
+            warnings.showwarning = _show_warning
+            return _COMMANDS[args.command](args)
+    except KeyboardInterrupt:
+        print(f"\n{PROG}: interrupted", file=sys.stderr)
+        return 130
+    except RobowalkError as e:
+        return _error(str(e))
+    except OSError as e:
+        where = f"{e.filename}: " if getattr(e, "filename", None) else ""
+        return _error(f"{where}{e.strerror or e}")
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,805 @@
+"""Publication figures of the paper (Figures 13–20) and of inverse dynamics.
+
+>>> import robowalk, robowalk.plots as rp                          # doctest: +SKIP
+>>> a = robowalk.analyze(model, gait)                               # doctest: +SKIP
+>>> fig = rp.knee_force(a)                                          # doctest: +SKIP
+>>> rp.save(fig, "knee_force.png")                                  # doctest: +SKIP
+
+Every function takes robowalk's data objects and returns a
+:class:`matplotlib.figure.Figure`; none of them shows a window or picks a backend (call
+``plt.show()``, display it in a notebook, or :func:`save` it: 150 dpi, written atomically,
+the figure closed). Per-leg series are drawn
+as left = blue, right = red; designs keep one colour across figures (intuitive grey,
+per-sample blue, whole-gait orange, HMIL green).
+
+Optimization windows are usually not contiguous (the bundled walk's left single support
+is two separate stance periods), so window series are drawn against the **sample number
+within the window** by default, with the line broken and a dashed divider between
+separate stance periods (each labelled with its time span); ``x="time"`` draws them
+against time (s), with the same breaks. Where a window mixes gait phases, the
+single-support periods are shaded.
+"""
+
+from __future__ import annotations
+
+import io
+import itertools
+import math
+import os
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+import numpy as np
+from matplotlib import pyplot as plt
+from matplotlib.figure import Figure
+from matplotlib.patches import Patch
+
+from robowalk.errors import ConfigError, RobowalkError
+from robowalk.io.atomic import atomic_write_bytes
+
+__all__ = [
+    "DPI",
+    "convergence",
+    "design_colors",
+    "joint_moments",
+    "knee_force",
+    "knee_torque",
+    "motor_and_horizontal_force",
+    "save",
+    "speed_torque",
+]
+
+#: Resolution of saved raster figures (dots per inch).
+DPI = 150
+
+_LEG_NAMES = ("left", "right")
+_LEG_COLORS = ("tab:blue", "tab:red")
+_PHASE_SHADES = {
+    "SSP_L": ("#dbe9f6", "left single support (SSP_L)"),
+    "SSP_R": ("#fbe3d0", "right single support (SSP_R)"),
+    "FLIGHT": ("#e6e6e6", "flight"),
+}
+_PHASE_WORDS = {
+    "SSP_L": "left single support",
+    "SSP_R": "right single support",
+    "DSP": "double support",
+    "FLIGHT": "flight",
+}
+_DESIGN_COLORS = {
+    "intuitive": "0.35",
+    "per-sample": "tab:blue",
+    "whole-gait": "tab:orange",
+    "hmil": "tab:green",
+}
+_STRATEGY_TITLES = {
+    "per-sample": "Strategy 1, per sample (J₁ at each window sample)",
+    "whole-gait": "Strategy 2, whole gait (J₂ over the window)",
+    "hmil": "Strategy 3, human model in the loop (J₃ over the window)",
+}
+_VARIABLES = {
+    "L": ("L", "m"),
+    "r": ("r", "m"),
+    "R": ("R", "m"),
+    "theta_opt_deg": ("θopt", "°"),
+    "o_dx": ("O offset x", "m"),
+    "o_dy": ("O offset y", "m"),
+    "e_dx": ("E offset x", "m"),
+}
+_DEFAULT_VARIABLES = ("L", "r", "R", "theta_opt_deg", "o_dx", "o_dy", "e_dx")
+
+
+def design_colors() -> dict[str, str]:
+    """The colour of each named design in :func:`knee_torque` and :func:`speed_torque`."""
+    return dict(_DESIGN_COLORS)
+
+
+# -- helpers ------------------------------------------------------------------------
+
+
+def _figure(width: float, height: float) -> Figure:
+    fig = plt.figure(figsize=(width, height), layout="constrained")
+    return fig
+
+
+def _style(ax: Any) -> None:
+    ax.grid(True, color="0.88", linewidth=0.6)
+    ax.set_axisbelow(True)
+    ax.tick_params(labelsize=8)
+
+
+def _leg_index(leg: str | int) -> int:
+    if leg in (0, "left", "l", "L"):
+        return 0
+    if leg in (1, "right", "r", "R"):
+        return 1
+    raise ConfigError(f"leg {leg!r}: expected 'left' or 'right'")
+
+
+class _Axis:
+    """The x axis of window series: positions, breaks between separate runs, phases."""
+
+    def __init__(self, window: np.ndarray, time: np.ndarray, phase: np.ndarray, x: str):
+        window = np.asarray(window)
+        self.time = np.asarray(time, dtype=float)
+        self.phase = np.asarray(phase)
+        #: positions (in the window) where a new run of consecutive samples starts
+        self.breaks = np.flatnonzero(np.diff(window) != 1) + 1
+        if x == "sample":
+            self.x = np.arange(window.size, dtype=float)
+            self.label = "sample in the window"
+        elif x == "time":
+            self.x = self.time.copy()
+            self.label = "time (s)"
+        else:
+            raise ConfigError(f"x {x!r}: expected 'sample' or 'time'")
+        self.kind = x
+        phases = [p for p in dict.fromkeys(self.phase.tolist())]
+        if len(phases) == 1:
+            self.label += f" ({_PHASE_WORDS.get(phases[0], phases[0])})"
+        self.mixed = len(phases) > 1
+
+    def gapped(self, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """``(x, y)`` with NaN inserted between separate runs so no line crosses a gap."""
+        y = np.asarray(y, dtype=float)
+        if self.breaks.size == 0:
+            return self.x, y
+        return np.insert(self.x, self.breaks, np.nan), np.insert(y, self.breaks, np.nan, axis=0)
+
+    def runs(self) -> list[slice]:
+        edges = [0, *self.breaks.tolist(), self.x.size]
+        return [slice(a, b) for a, b in itertools.pairwise(edges)]
+
+    def step(self) -> float:
+        d = np.diff(self.x)
+        d = d[np.isfinite(d) & (d > 0)]
+        return float(np.median(d)) if d.size else 1.0
+
+    def decorate(self, ax: Any, label_runs: bool = False) -> list[Patch]:
+        """Dividers between runs (sample axis), shaded phases; returns legend patches."""
+        half = 0.5 * self.step()
+        patches: dict[str, Patch] = {}
+        if self.mixed:
+            for run in self.runs():
+                ph = self.phase[run]
+                xs = self.x[run]
+                start = 0
+                for k in range(1, ph.size + 1):
+                    if k == ph.size or ph[k] != ph[start]:
+                        shade = _PHASE_SHADES.get(str(ph[start]))
+                        if shade is not None:
+                            ax.axvspan(
+                                xs[start] - half, xs[k - 1] + half, color=shade[0], lw=0, zorder=0
+                            )
+                            patches[str(ph[start])] = Patch(color=shade[0], label=shade[1])
+                        start = k
+        if self.kind == "sample":
+            for b in self.breaks:
+                ax.axvline(b - 0.5, color="0.55", lw=0.8, ls=(0, (4, 3)), zorder=1)
+        if label_runs and self.breaks.size:
+            for run in self.runs():
+                t = self.time[run]
+                mid = 0.5 * (self.x[run][0] + self.x[run][-1])
+                ax.annotate(
+                    f"{t[0]:.2f}–{t[-1]:.2f} s",
+                    xy=(mid, 1.0),
+                    xycoords=("data", "axes fraction"),
+                    xytext=(0, 2),
+                    textcoords="offset points",
+                    ha="center",
+                    va="bottom",
+                    fontsize=7,
+                    color="0.35",
+                )
+        return list(patches.values())
+
+
+def _analysis_axis(analysis: Any, x: str) -> _Axis:
+    return _Axis(analysis.window, analysis.time, analysis.phase, x)
+
+
+def _common_axis(analyses: Mapping[str, Any], x: str) -> _Axis:
+    if not analyses:
+        raise ConfigError("no analyses to plot (give a mapping of design name → Analysis)")
+    items = list(analyses.items())
+    first_name, first = items[0]
+    for name, a in items[1:]:
+        if not np.array_equal(np.asarray(a.window), np.asarray(first.window)):
+            raise ConfigError(
+                f"analyses {first_name!r} and {name!r} cover different windows; "
+                "analyze every design on the same window to compare them"
+            )
+    return _analysis_axis(first, x)
+
+
+def _design_color(name: str, k: int) -> str:
+    key = name.lower()
+    if key in _DESIGN_COLORS:
+        return _DESIGN_COLORS[key]
+    cycle = ("tab:purple", "tab:brown", "tab:pink", "tab:olive", "tab:cyan")
+    return cycle[k % len(cycle)]
+
+
+def _is_intuitive(name: str) -> bool:
+    return name.lower().startswith("intuitive")
+
+
+# -- inverse dynamics ---------------------------------------------------------------
+
+
+def _reference_series(reference: Any, label: str) -> tuple[np.ndarray, np.ndarray] | None:
+    if reference is None:
+        return None
+    has = getattr(reference, "has", None)
+    if has is not None and not has(label):
+        return None
+    try:
+        y = np.asarray(reference.column(label), dtype=float)
+    except (RobowalkError, KeyError, ValueError):
+        return None
+    return np.asarray(reference.time, dtype=float), y
+
+
+def _panel_layout(labels: Sequence[str]) -> list[tuple[int | None, int | None]]:
+    """Rows of (column 0, column 1) label indices: whole-body coordinates two per row
+    (moments first), then each joint as (left, right)."""
+    coords = [lab.rsplit("_", 1)[0] for lab in labels]
+    singles = [i for i, c in enumerate(coords) if not c.endswith(("_l", "_r"))]
+    singles.sort(key=lambda i: (not labels[i].endswith("_moment"), i))
+    rows: list[tuple[int | None, int | None]] = []
+    for k in range(0, len(singles), 2):
+        pair = singles[k : k + 2]
+        rows.append((pair[0], pair[1] if len(pair) > 1 else None))
+    seen: set[int] = set(singles)
+    for i, c in enumerate(coords):
+        if i in seen:
+            continue
+        stem = c[:-2]
+        left = next((j for j, d in enumerate(coords) if d == stem + "_l"), None)
+        right = next((j for j, d in enumerate(coords) if d == stem + "_r"), None)
+        rows.append((left, right))
+        seen.update(j for j in (left, right) if j is not None)
+    return rows
+
+
+def joint_moments(
+    id_result: Any,
+    reference: Any = None,
+    model: Any = None,
+    *,
+    gait: Any = None,
+    reference_label: str = "OpenSim",
+) -> Figure:
+    """Inverse-dynamics generalized forces over time, one panel per coordinate.
+
+    Args:
+        id_result: a :class:`~robowalk.InverseDynamics` (``.time``, ``.tau``, ``.labels``).
+        reference: another result to overlay dashed, e.g. OpenSim's own ID output read
+            with :func:`robowalk.io.storage.read_storage` (matched by column name), or a
+            second :class:`~robowalk.InverseDynamics`.
+        model: the :class:`~robowalk.HumanModel` (names the planar base's coordinates,
+            whose generalized forces are the residuals, and titles the figure).
+        gait: the :class:`~robowalk.Gait` the result came from, to shade single support.
+        reference_label: the legend entry of ``reference``.
+
+    Whole-body coordinates fill the first rows; each joint is a row (left, right).
+    Moments are in N·m, the pelvis translations' forces in N.
+    """
+    labels = list(id_result.labels)
+    time = np.asarray(id_result.time, dtype=float)
+    tau = np.asarray(id_result.tau, dtype=float)
+    base = _base_coordinates(model, labels)
+    layout = _panel_layout(labels)
+    fig = _figure(7.0, 1.55 * len(layout) + 0.9)
+    axes = np.atleast_2d(fig.subplots(len(layout), 2, sharex=True, squeeze=False))
+    gait_phase = None if gait is None else getattr(gait, "phase", None)
+    phase = None
+    if gait_phase is not None and len(gait_phase) == time.size:
+        phase = np.asarray(gait_phase)
+    shown = phase if phase is not None else np.full(time.size, "-")
+    axis = _Axis(np.arange(time.size), time, shown, "time")
+    patches: list[Patch] = []
+    handles: dict[str, Any] = {}
+    for row, pair in enumerate(layout):
+        for col, index in enumerate(pair):
+            ax = axes[row, col]
+            if index is None:
+                ax.set_visible(False)
+                continue
+            _style(ax)
+            label = labels[index]
+            if phase is not None:
+                patches = axis.decorate(ax) or patches
+            (line,) = ax.plot(time, tau[:, index], color="k", lw=1.3, label="robowalk")
+            handles.setdefault("robowalk", line)
+            ref = _reference_series(reference, label)
+            if ref is not None:
+                (rline,) = ax.plot(*ref, color="tab:orange", lw=1.2, ls="--", label=reference_label)
+                handles.setdefault(reference_label, rline)
+            ax.axhline(0.0, color="0.6", lw=0.6)
+            coord = label.rsplit("_", 1)[0]
+            title = label + (" (residual)" if coord in base else "")
+            ax.set_title(title, fontsize=8.5)
+            unit = "N" if label.endswith("_force") else "N·m"
+            what = "force" if unit == "N" else "moment"
+            ax.set_ylabel(f"{what} ({unit})", fontsize=8)
+    for ax in axes[-1]:
+        ax.set_xlabel("time (s)", fontsize=8.5)
+    # the last visible panel of each column carries the x label
+    for col in range(2):
+        visible = [axes[r, col] for r in range(len(layout)) if axes[r, col].get_visible()]
+        if visible:
+            visible[-1].set_xlabel("time (s)", fontsize=8.5)
+            visible[-1].xaxis.set_tick_params(labelbottom=True)
+    entries = list(handles.values()) + patches
+    fig.legend(
+        handles=entries,
+        loc="outside lower center",
+        ncol=min(len(entries), 4),
+        fontsize=8,
+        frameon=False,
+    )
+    name = getattr(model, "name", None)
+    loads = getattr(id_result, "loads", "measured")
+    what = "measured ground reaction forces" if loads == "measured" else "no external loads"
+    fig.suptitle(
+        "Inverse dynamics" + (f" of {name}" if name else "") + f" with {what}\n"
+        "joints: left leg in the left column, right leg in the right column",
+        fontsize=9.5,
+    )
+    return fig
+
+
+def _base_coordinates(model: Any, labels: Sequence[str]) -> set[str]:
+    spec = getattr(model, "spec", None)
+    if spec is not None:
+        for joint in spec.joints:
+            if joint.kind == "planar":
+                return set(joint.coordinates)
+    return {lab.rsplit("_", 1)[0] for lab in labels[:3] if lab.startswith("pelvis_")}
+
+
+# -- one design ---------------------------------------------------------------------
+
+
+def knee_force(analysis: Any, *, x: str = "sample") -> Figure:
+    """Paper Figure 13: each knee's bone-on-bone (joint reaction) force magnitude with
+    RoboWalk (solid) and without it (dash-dot), over the analysis window (N)."""
+    axis = _analysis_axis(analysis, x)
+    fig = _figure(7.0, 4.6)
+    axes = fig.subplots(2, 1, sharex=True)
+    patches: list[Patch] = []
+    for leg, ax in enumerate(axes):
+        _style(ax)
+        patches = axis.decorate(ax, label_runs=leg == 0) or patches
+        color = _LEG_COLORS[leg]
+        ax.plot(
+            *axis.gapped(analysis.knee_force[:, leg]), color=color, lw=1.6, label="with RoboWalk"
+        )
+        ax.plot(
+            *axis.gapped(analysis.knee_force_without[:, leg]),
+            color=color,
+            lw=1.3,
+            ls="-.",
+            label="without RoboWalk",
+        )
+        side = "F_KL" if leg == 0 else "F_KR"
+        ax.set_ylabel(f"{_LEG_NAMES[leg]} knee ${side[0]}_{{{side[2:]}}}$ (N)", fontsize=8.5)
+        ax.set_ylim(bottom=0)
+        ax.legend(fontsize=7.5, loc="upper right", frameon=False)
+    axes[-1].set_xlabel(axis.label, fontsize=8.5)
+    if patches:
+        fig.legend(handles=patches, loc="outside lower center", ncol=len(patches), fontsize=7.5)
+    fig.suptitle(f"Knee joint (bone-on-bone) force, design {analysis.design}", fontsize=9.5)
+    return fig
+
+
+def motor_and_horizontal_force(
+    analysis: Any, title: str | None = None, *, x: str = "sample"
+) -> Figure:
+    """Paper Figures 15 and 17: each robot leg's motor torque Tm (N·m) and the disturbing
+    horizontal force Fx on the user (N, + forward) over the window.
+
+    The grey ±8 N·m band is the seat-attachment limit (the seat stays on while the
+    stance |Tm| ≥ 8 N·m); a swing leg's Tm is 0 by the control law.
+    """
+    axis = _analysis_axis(analysis, x)
+    fig = _figure(7.0, 4.8)
+    ax_tm, ax_fx = fig.subplots(2, 1, sharex=True)
+    for ax in (ax_tm, ax_fx):
+        _style(ax)
+    patches = axis.decorate(ax_tm, label_runs=True)
+    axis.decorate(ax_fx)
+    role = _leg_roles(analysis.phase)
+    for leg in (0, 1):
+        ax_tm.plot(
+            *axis.gapped(analysis.motor_torque[:, leg]),
+            color=_LEG_COLORS[leg],
+            lw=1.5,
+            ls="-" if leg == 0 else "--",
+            label=f"$T_m$ {_LEG_NAMES[leg]} leg{role[leg]}",
+        )
+    ax_tm.axhspan(-8.0, 8.0, color="0.5", alpha=0.15, lw=0, label="|Tm| < 8 N·m: seat may lift")
+    ax_tm.axhline(0.0, color="0.6", lw=0.6)
+    ax_tm.set_ylabel("motor torque $T_m$ (N·m)", fontsize=8.5)
+    rms = analysis.rms_horizontal_force
+    fx_label = "$F_x$" + (f" (RMS {rms:.1f} N)" if math.isfinite(rms) else "")
+    ax_fx.plot(*axis.gapped(analysis.horizontal_force), color="k", lw=1.5, label=fx_label)
+    ax_fx.axhline(0.0, color="0.6", lw=0.6)
+    ax_fx.set_ylabel("horizontal force $F_x$ (N)", fontsize=8.5)
+    ax_fx.set_xlabel(axis.label, fontsize=8.5)
+    handles = ax_tm.get_legend_handles_labels()[0] + ax_fx.get_legend_handles_labels()[0]
+    fig.legend(
+        handles=handles + patches,
+        loc="outside lower center",
+        ncol=3 if len(handles + patches) > 4 else len(handles + patches),
+        fontsize=7.5,
+        frameon=False,
+    )
+    fig.suptitle(
+        title or f"RoboWalk motor torque and horizontal force on the user\n{analysis.design}",
+        fontsize=9.5,
+    )
+    return fig
+
+
+def _leg_roles(phase: np.ndarray) -> tuple[str, str]:
+    """`` (stance)``/`` (swing)`` per leg when the whole window is one single support."""
+    phases = set(np.asarray(phase).tolist())
+    if phases == {"SSP_L"}:
+        return " (stance)", " (swing)"
+    if phases == {"SSP_R"}:
+        return " (swing)", " (stance)"
+    return "", ""
+
+
+# -- several designs ----------------------------------------------------------------
+
+
+def knee_torque(
+    analyses: Mapping[str, Any],
+    leg: str = "left",
+    *,
+    hatch: str | None = None,
+    x: str = "sample",
+) -> Figure:
+    """Paper Figure 19: the user's knee torque without the robot (dotted), with the
+    intuitive design (dashed) and with the optimized designs (solid), N·m.
+
+    Args:
+        analyses: design name → :class:`~robowalk.Analysis`, all on the same window.
+            A name starting with ``"intuitive"`` is drawn dashed; the no-robot torque is
+            taken from the first analysis.
+        leg: ``"left"`` or ``"right"``.
+        hatch: the design whose improvement on the no-robot torque is hatched (where its
+            |τ| is below the no-robot |τ|); default ``"hmil"`` if present, else the last
+            design that is not the intuitive one.
+    """
+    k = _leg_index(leg)
+    axis = _common_axis(analyses, x)
+    names = list(analyses)
+    if hatch is None:
+        optimized = [n for n in names if not _is_intuitive(n)]
+        hatch = "hmil" if "hmil" in names else (optimized[-1] if optimized else None)
+    elif hatch not in analyses:
+        raise ConfigError(f"hatch {hatch!r} is not one of the designs: {', '.join(names)}")
+    fig = _figure(7.0, 4.0)
+    ax = fig.add_subplot()
+    _style(ax)
+    patches = axis.decorate(ax, label_runs=True)
+    without = analyses[names[0]].knee_torque_without[:, k]
+    ax.plot(*axis.gapped(without), color="k", lw=1.6, ls=":", label="without robot")
+    for j, name in enumerate(names):
+        a = analyses[name]
+        color = _design_color(name, j)
+        ls = "--" if _is_intuitive(name) else "-"
+        ax.plot(*axis.gapped(a.knee_torque[:, k]), color=color, lw=1.5, ls=ls, label=name)
+    if hatch is not None:
+        xs, opt = axis.gapped(analyses[hatch].knee_torque[:, k])
+        _, wo = axis.gapped(without)
+        with np.errstate(invalid="ignore"):
+            better = np.abs(opt) < np.abs(wo)
+        color = _design_color(hatch, names.index(hatch))
+        ax.fill_between(
+            xs,
+            wo,
+            opt,
+            where=better,
+            interpolate=True,
+            facecolor="none",
+            edgecolor=color,
+            hatch="////",
+            lw=0.0,
+            label="|τ| below no robot" + ("" if len(names) == 1 else f" ({hatch})"),
+        )
+    ax.axhline(0.0, color="0.6", lw=0.6)
+    ax.set_xlabel(axis.label, fontsize=8.5)
+    ax.set_ylabel(f"{_LEG_NAMES[k]} knee torque τ (N·m)", fontsize=8.5)
+    handles, _ = ax.get_legend_handles_labels()
+    ax.legend(handles=handles + patches, fontsize=7.5, frameon=False, ncol=2, loc="best")
+    fig.suptitle(f"User's {_LEG_NAMES[k]} knee torque with and without RoboWalk", fontsize=9.5)
+    return fig
+
+
+def speed_torque(analyses: Mapping[str, Any], leg: str = "left") -> Figure:
+    """Paper Figure 20: the actuator's speed–torque diagram, |Tm| (N·m) against |motor
+    speed| (rpm), per design over the leg's single-support samples (its stance, where the
+    motor works; in DSP the torque is 0). Each design's peak |Tm| is starred and labelled.
+
+    Args:
+        analyses: design name → :class:`~robowalk.Analysis` (same window).
+        leg: ``"left"`` or ``"right"``.
+    """
+    k = _leg_index(leg)
+    axis = _common_axis(analyses, "sample")
+    stance_label = ("SSP_L", "SSP_R")[k]
+    fig = _figure(7.0, 4.0)
+    ax = fig.add_subplot()
+    _style(ax)
+    any_points = False
+    for j, (name, a) in enumerate(analyses.items()):
+        color = _design_color(name, j)
+        tm = np.abs(np.asarray(a.motor_torque[:, k], dtype=float))
+        rpm = np.abs(np.asarray(a.motor_speed_rpm[:, k], dtype=float))
+        keep = (np.asarray(a.phase) == stance_label) & np.isfinite(tm) & np.isfinite(rpm)
+        tm_g = np.where(keep, tm, np.nan)
+        rpm_g = np.where(keep, rpm, np.nan)
+        _, tm_line = axis.gapped(tm_g)
+        _, rpm_line = axis.gapped(rpm_g)
+        ls = "--" if _is_intuitive(name) else "-"
+        label = name
+        if keep.any():
+            any_points = True
+            i = int(np.nanargmax(tm_g))
+            label = f"{name}: peak {tm[i]:.1f} N·m at {rpm[i]:.1f} rpm"
+            ax.plot(
+                rpm[i],
+                tm[i],
+                marker="*",
+                ms=13,
+                color=color,
+                mec="k",
+                mew=0.6,
+                ls="none",
+                zorder=5,
+            )
+        ax.plot(rpm_line, tm_line, color=color, lw=1.0, ls=ls, marker="o", ms=2.5, label=label)
+    if not any_points:
+        raise ConfigError(
+            f"no {_LEG_NAMES[k]} single-support ({stance_label}) samples the robot reaches "
+            "in these analyses; analyze a window that contains them"
+        )
+    ax.set_xlim(left=0)
+    ax.set_ylim(bottom=0)
+    ax.set_xlabel("|motor speed| (rpm)", fontsize=8.5)
+    ax.set_ylabel("|motor torque $T_m$| (N·m)", fontsize=8.5)
+    star = plt.Line2D([], [], marker="*", ms=10, color="0.5", mec="k", ls="none", label="peak")
+    handles, _ = ax.get_legend_handles_labels()
+    ax.legend(handles=[*handles, star], fontsize=7.5, frameon=False, loc="best")
+    fig.suptitle(
+        f"Speed–torque diagram of the {_LEG_NAMES[k]} actuator in {_LEG_NAMES[k]} single support",
+        fontsize=9.5,
+    )
+    return fig
+
+
+# -- optimization -------------------------------------------------------------------
+
+
+def _variable_names(result: Any, width: int) -> list[str]:
+    names = list(getattr(result, "variables", ()) or ())
+    if len(names) != width:
+        names = list(_DEFAULT_VARIABLES[:width])
+    return names
+
+
+def _variable_label(name: str) -> str:
+    sym, unit = _VARIABLES.get(name, (name, ""))
+    return f"{sym} ({unit})" if unit else sym
+
+
+def _cost_axes(fig: Figure, n_vars: int, cost_first: bool) -> tuple[Any, list[Any]]:
+    """A full-width cost panel and the variables two per row below (or above) it."""
+    rows = [["cost", "cost"]]
+    var_rows = [[f"v{j}", f"v{j + 1}" if j + 1 < n_vars else "."] for j in range(0, n_vars, 2)]
+    mosaic = rows + var_rows if cost_first else var_rows + rows
+    axes = fig.subplot_mosaic(mosaic, empty_sentinel=".")
+    return axes["cost"], [axes[f"v{j}"] for j in range(n_vars)]
+
+
+def _cost_scale(ax: Any, cost: np.ndarray) -> None:
+    finite = cost[np.isfinite(cost)]
+    if finite.size and np.all(finite > 0) and finite.max() > 10.0 * finite.min():
+        ax.set_yscale("log")
+    else:
+        ax.ticklabel_format(axis="y", style="sci", scilimits=(-3, 4))
+
+
+def _bottom_labels(axes: list[Any], label: str) -> None:
+    """Same x range everywhere; the x label on each column's lowest panel."""
+    lo = min(ax.get_xlim()[0] for ax in axes)
+    hi = max(ax.get_xlim()[1] for ax in axes)
+    for ax in axes:
+        ax.set_xlim(lo, hi)
+        if _nothing_below(ax, axes):
+            ax.set_xlabel(label, fontsize=8.5)
+
+
+def _nothing_below(ax: Any, axes: list[Any]) -> bool:
+    box = ax.get_subplotspec()
+    for other in axes:
+        o = other.get_subplotspec()
+        if (
+            other is not ax
+            and o.rowspan.start >= box.rowspan.stop
+            and set(o.colspan) & set(box.colspan)
+        ):
+            return False
+    return True
+
+
+def convergence(
+    result: Any,
+    *,
+    bounds: Mapping[str, tuple[float, float]] | None = None,
+    x: str = "sample",
+) -> Figure:
+    """Paper Figures 16 and 18: the best cost and the best design variables (L, r, R in
+    m, θopt in °) against the PSO iteration; for strategy 1 (``result.per_sample``),
+    paper Figure 14: the optimum at every window sample and its J₁, with the mean of
+    the optima (dashed) and the representative optimum (starred) marked.
+
+    Args:
+        result: an :class:`~robowalk.OptimizeResult`.
+        bounds: the search box by variable name (θopt in degrees), drawn as dotted
+            lines so a variable pinned to a bound is obvious.
+        x: strategy 1's x axis: ``"sample"`` (in the window) or ``"time"``.
+    """
+    if getattr(result, "per_sample", None) is not None:
+        return _per_sample_convergence(result, bounds, x)
+    hist = result.history
+    xs = np.asarray(hist["x"], dtype=float)
+    cost = np.asarray(hist["cost"], dtype=float)
+    violation = np.asarray(hist["violation"], dtype=float)
+    names = _variable_names(result, xs.shape[1])
+    fig = _figure(7.0, 1.5 * (math.ceil(len(names) / 2) + 1) + 1.0)
+    ax_cost, ax_vars = _cost_axes(fig, len(names), cost_first=True)
+    it = np.arange(cost.size)
+    color = _design_color(result.strategy, 0)
+    for j, name in enumerate(names):
+        ax = ax_vars[j]
+        _style(ax)
+        ax.plot(it, xs[:, j], color=color, lw=1.5, drawstyle="steps-post")
+        _draw_bounds(ax, bounds, name)
+        ax.set_ylabel(_variable_label(name), fontsize=8.5)
+        sym, unit = _VARIABLES.get(name, (name, ""))
+        value = f"{xs[-1, j]:.3g}" + (unit if unit == "°" else f" {unit}")
+        ax.set_title(f"best {sym} = {value}".rstrip(), fontsize=8.5)
+    _style(ax_cost)
+    objective = "J₃" if result.strategy == "hmil" else "J₂"
+    ax_cost.plot(it, cost, color="k", lw=1.5, drawstyle="steps-post", label=f"best {objective}")
+    infeasible = violation > 0
+    if infeasible.any():
+        ax_cost.plot(
+            it[infeasible], cost[infeasible], "x", color="tab:red", ms=4, label="still infeasible"
+        )
+        ax_cost.legend(fontsize=7.5, frameon=False)
+    _cost_scale(ax_cost, cost)
+    ax_cost.set_ylabel(f"best cost {objective}", fontsize=8.5)
+    state = "feasible" if result.violation == 0 else f"violation {result.violation:.3g}"
+    ax_cost.set_title(f"final {objective} = {cost[-1]:.5g} ({state})", fontsize=8.5)
+    _bottom_labels([ax_cost, *ax_vars], "PSO iteration")
+    fig.suptitle(
+        _STRATEGY_TITLES.get(result.strategy, result.strategy)
+        + f"\nbest design per iteration; {result.nfev} evaluations in {result.wall_time:.2f} s",
+        fontsize=9,
+    )
+    return fig
+
+
+def _draw_bounds(ax: Any, bounds: Mapping[str, tuple[float, float]] | None, name: str) -> None:
+    if bounds and name in bounds:
+        for b in bounds[name]:
+            ax.axhline(b, color="0.6", lw=0.8, ls=(0, (1, 2)))
+
+
+def _per_sample_convergence(
+    result: Any, bounds: Mapping[str, tuple[float, float]] | None, x: str
+) -> Figure:
+    ps = result.per_sample
+    a = result.analysis
+    axis = _analysis_axis(a, x)
+    optima = np.asarray(ps.optima, dtype=float)
+    names = _variable_names(result, optima.shape[1])
+    mean = np.nanmean(optima, axis=0)
+    mean_design = getattr(ps, "mean", None)
+    if mean_design is not None:
+        mean = np.array([getattr(mean_design, n, mean[j]) for j, n in enumerate(names)])
+    rep = int(ps.representative)
+    fig = _figure(7.0, 1.5 * (math.ceil(len(names) / 2) + 1) + 1.4)
+    ax_cost, ax_vars = _cost_axes(fig, len(names), cost_first=False)
+    color = _design_color("per-sample", 0)
+    patches: list[Patch] = []
+    for j, name in enumerate(names):
+        ax = ax_vars[j]
+        _style(ax)
+        patches = axis.decorate(ax, label_runs=j < 2) or patches
+        ax.plot(
+            *axis.gapped(optima[:, j]),
+            color=color,
+            lw=1.3,
+            marker="o",
+            ms=2.5,
+            label="optimum at the sample",
+        )
+        ax.axhline(mean[j], color="k", lw=1.0, ls="--", label="mean of the optima")
+        ax.plot(
+            axis.x[rep],
+            optima[rep, j],
+            marker="*",
+            ms=12,
+            color="tab:red",
+            mec="k",
+            mew=0.5,
+            ls="none",
+            zorder=5,
+            label="representative optimum",
+        )
+        _draw_bounds(ax, bounds, name)
+        ax.set_ylabel(_variable_label(name), fontsize=8.5)
+    _style(ax_cost)
+    axis.decorate(ax_cost)
+    cost = np.asarray(ps.optima_cost, dtype=float)
+    viol = np.asarray(ps.optima_violation, dtype=float)
+    ax_cost.plot(*axis.gapped(cost), color=color, lw=1.3, marker="o", ms=2.5)
+    ax_cost.plot(axis.x[rep], cost[rep], marker="*", ms=12, color="tab:red", mec="k", mew=0.5)
+    bad = viol > 0
+    if bad.any():
+        ax_cost.plot(
+            axis.x[bad],
+            cost[bad],
+            "x",
+            color="tab:red",
+            ms=5,
+            ls="none",
+            label="infeasible at its sample",
+        )
+        ax_cost.legend(fontsize=7.5, frameon=False)
+    _cost_scale(ax_cost, cost)
+    ax_cost.set_ylabel("J₁ at the sample", fontsize=8.5)
+    _bottom_labels([ax_cost, *ax_vars], axis.label)
+    handles, _ = ax_vars[0].get_legend_handles_labels()
+    fig.legend(
+        handles=handles + patches,
+        loc="outside lower center",
+        ncol=3,
+        fontsize=7.5,
+        frameon=False,
+    )
+    t_rep = float(a.time[rep])
+    mean_state = (
+        "feasible" if ps.mean_violation == 0 else f"infeasible (violation {ps.mean_violation:.3g})"
+    )
+    fig.suptitle(
+        _STRATEGY_TITLES["per-sample"]
+        + f"\nrepresentative: window sample {rep} (t = {t_rep:.3f} s); "
+        f"mean of the optima {mean_state}",
+        fontsize=9,
+    )
+    return fig
+
+
+# -- output -------------------------------------------------------------------------
+
+
+def save(fig: Figure, path: str | os.PathLike[str], *, dpi: int = DPI) -> None:
+    """Writes ``fig`` to ``path`` atomically (rendered in memory, then written to a
+    temporary file and renamed) and closes it. The format follows the suffix (``.png``
+    by default; ``.pdf``, ``.svg`` work too); raster formats at ``dpi`` (150)."""
+    try:
+        suffix = os.fspath(path).rsplit(".", 1)[-1].lower() if "." in os.path.basename(path) else ""
+        fmt = suffix if suffix in fig.canvas.get_supported_filetypes() else "png"
+        buf = io.BytesIO()
+        fig.savefig(buf, format=fmt, dpi=dpi)
+        atomic_write_bytes(path, buf.getvalue())
+    finally:
+        plt.close(fig)
