@@ -13,6 +13,7 @@ from __future__ import annotations
 import json
 import math
 import os
+import warnings
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -23,6 +24,7 @@ from numpy.typing import ArrayLike
 
 from robowalk.augmented import AugmentedModel, cost_spec
 from robowalk.design import Attachment, Design, Device
+from robowalk.errors import ConfigError, real_array
 from robowalk.gait import Gait
 from robowalk.io.atomic import atomic_directory
 from robowalk.io.storage import write_storage
@@ -160,21 +162,21 @@ class Analysis:
     @property
     def mean_knee_torque(self) -> np.ndarray:
         """``(2,)`` mean |τ_knee| with the robot (N·m), left and right."""
-        return np.nanmean(np.abs(self.knee_torque), axis=0)
+        return _nanmean(np.abs(self.knee_torque), axis=0)
 
     @property
     def mean_knee_torque_without(self) -> np.ndarray:
         """``(2,)`` mean |τ_knee| without the robot (N·m)."""
-        return np.nanmean(np.abs(self.knee_torque_without), axis=0)
+        return _nanmean(np.abs(self.knee_torque_without), axis=0)
 
     @property
     def mean_knee_force(self) -> np.ndarray:
         """``(2,)`` mean bone-on-bone knee force with the robot (N)."""
-        return np.nanmean(self.knee_force, axis=0)
+        return _nanmean(self.knee_force, axis=0)
 
     @property
     def mean_knee_force_without(self) -> np.ndarray:
-        return np.nanmean(self.knee_force_without, axis=0)
+        return _nanmean(self.knee_force_without, axis=0)
 
     def summary(self) -> dict[str, Any]:
         """The headline numbers (SI; the motor speed in rpm)."""
@@ -248,7 +250,10 @@ class Analysis:
 
     def save(self, directory: str | os.PathLike[str]) -> Path:
         """Writes ``analysis.csv``, ``analysis.sto`` (OpenSim-readable) and ``summary.json``
-        into ``directory``, atomically (all or nothing). Returns the directory."""
+        into ``directory``, atomically (all or nothing). Returns the directory.
+
+        The ``.csv`` has every window sample (NaN where the robot cannot reach); the
+        ``.sto`` only the samples with finite values (OpenSim reads no NaN)."""
         cols = self.columns()
         names = [k for k in cols if k != "time"]
         values = np.column_stack([cols[k] for k in names])
@@ -259,7 +264,23 @@ class Analysis:
                 row = [str(int(k)), str(self.phase[i])] + [repr(float(cols[c][i])) for c in cols]
                 lines.append(",".join(row))
             (tmp / "analysis.csv").write_text("\n".join(lines) + "\n")
-            write_storage(tmp / "analysis.sto", self.time, names, values, name="robowalk analysis")
+            # OpenSim storage holds finite numbers only: the .sto keeps the samples where
+            # the robot reaches (every sample in the .csv, NaN where it does not).
+            rows = np.all(np.isfinite(values), axis=1)
+            if rows.any():
+                omitted = int(rows.size - rows.sum())
+                write_storage(
+                    tmp / "analysis.sto",
+                    self.time[rows],
+                    names,
+                    values[rows],
+                    name="robowalk analysis",
+                    comments=(
+                        [f"{omitted} of {rows.size} samples omitted (robot cannot reach: NaN)"]
+                        if omitted
+                        else []
+                    ),
+                )
             (tmp / "summary.json").write_text(
                 json.dumps(_jsonable(self.summary()), indent=2) + "\n"
             )
@@ -270,6 +291,13 @@ class Analysis:
             f"Analysis({self.design}; {self.time.size} samples, peak |Tm| "
             f"{self.peak_motor_torque:.1f} N·m, RMS Fx {self.rms_horizontal_force:.1f} N)"
         )
+
+
+def _nanmean(a: np.ndarray, axis: int) -> np.ndarray:
+    """``np.nanmean`` without its warning for an all-NaN column (the robot never reaches)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        return np.nanmean(a, axis=axis)
 
 
 def _rms(a: np.ndarray) -> float:
@@ -294,6 +322,7 @@ def analyze(
     weights: Mapping[str, float] | tuple[float, ...] | None = None,
     constraints: Mapping[str, Any] | None = None,
     slow: bool = False,
+    require_reachable: bool = True,
 ) -> Analysis:
     """Simulates the user and the device together over a window.
 
@@ -306,16 +335,32 @@ def analyze(
         objective, weights, constraints: how ``evaluation`` scores the design.
         slow: compute the user's response by a full RNEA per sample (the slow path)
             instead of the precomputed linear map; both agree to round-off.
+
+    Raises:
+        InfeasibleDesignError: the robot reaches the user's feet at none of the window's
+            samples (the message names the first sample, its time, the leg and the
+            length bound). A design that reaches some samples is analyzed; the others
+            are NaN and ``feasible`` is False there. ``require_reachable=False``
+            returns the all-NaN analysis instead.
     """
+    if not isinstance(model, (HumanModel, AugmentedModel)):
+        raise ConfigError(
+            f"model: expected a HumanModel or an AugmentedModel, got {type(model).__name__}"
+        )
     aug = (
         model
         if isinstance(model, AugmentedModel)
         else _augmented(model, gait, p, device, attachment)
     )
-    design = design or Design.intuitive()
+    if design is None:
+        design = Design.intuitive()
+    elif not isinstance(design, Design):
+        design = Design.from_vector(real_array(design, "design"))
     idx = aug.window(window)
     spec = cost_spec(objective, weights, constraints)
-    raw = aug._core.analyze(design.to_vector().tolist(), idx.tolist(), spec, slow)
+    raw = aug._core.analyze(design.to_vector().tolist(), idx.tolist(), spec, bool(slow))
+    if require_reachable and len(idx) and not np.any(raw["reachable"]):
+        raise aug.unreachable_error(design, idx)
     return _from_core(aug, design, idx, raw)
 
 
@@ -326,6 +371,8 @@ def _augmented(
     device: Device | None,
     attachment: Attachment | None,
 ) -> AugmentedModel:
+    if gait is not None and not isinstance(gait, Gait):
+        raise ConfigError(f"gait: expected a Gait, got {type(gait).__name__}")
     return AugmentedModel(
         model, gait if gait is not None else Gait.default(model), p, device, attachment
     )

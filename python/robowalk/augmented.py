@@ -8,6 +8,7 @@ it. Analyses and optimizations of any number of designs then run on it.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from typing import Any
 
@@ -16,11 +17,28 @@ from numpy.typing import ArrayLike
 
 from robowalk import _core
 from robowalk.design import Attachment, Design, Device
-from robowalk.errors import ConfigError
+from robowalk.errors import ConfigError, InfeasibleDesignError, real_array, real_number
 from robowalk.gait import Gait
 from robowalk.model import HumanModel
 
 __all__ = ["AugmentedModel", "cost_spec"]
+
+#: Every weight name the core knows.
+WEIGHT_NAMES = ("fx", "tm_stance", "knee", "tm_left", "tm_right")
+#: The constraint switches (on/off) and numeric settings ``cost_spec`` accepts.
+CONSTRAINT_SWITCHES = ("reach", "ll1", "theta2", "seat")
+CONSTRAINT_VALUES = {
+    # name: (minimum, strictly above the minimum)
+    "ll1_min": (None, False),
+    "theta2_min_deg": (None, False),
+    "theta2_min": (None, False),
+    "tm_min": (None, False),
+    "reach_scale": (0.0, True),
+    "ll1_scale": (0.0, True),
+    "theta2_scale_deg": (0.0, True),
+    "theta2_scale": (0.0, True),
+    "tm_scale": (0.0, True),
+}
 
 #: Weight names per objective, in the paper's order (w₁, w₂, ...).
 WEIGHT_ORDER = {
@@ -45,28 +63,58 @@ def cost_spec(
             ``seat`` (on/off), ``ll1_min`` (m), ``theta2_min_deg``, ``tm_min`` (N·m), and the
             scales ``reach_scale`` (m), ``ll1_scale`` (m), ``theta2_scale_deg``, ``tm_scale``.
     """
-    if objective not in WEIGHT_ORDER:
+    if not isinstance(objective, str) or objective not in WEIGHT_ORDER:
         raise ConfigError(f"objective {objective!r}: expected 'hmil' or 'force_torque'")
-    if weights is not None and not isinstance(weights, Mapping):
-        values = tuple(float(w) for w in weights)
-        names = WEIGHT_ORDER[objective]
+    names = WEIGHT_ORDER[objective]
+    if weights is None:
+        weights = {}
+    elif isinstance(weights, Mapping):
+        for key in weights:
+            if key not in WEIGHT_NAMES:
+                raise ConfigError(
+                    f"unknown weight {key!r}; valid: {', '.join(WEIGHT_NAMES)} "
+                    f"({objective} uses {', '.join(names)})"
+                )
+    elif isinstance(weights, (str, bytes)) or not isinstance(weights, (tuple, list, np.ndarray)):
+        raise ConfigError(
+            f"weights must be a dict by name or a tuple in the paper's order "
+            f"({', '.join(names)}), got {type(weights).__name__}"
+        )
+    else:
+        values = tuple(weights)
         if len(values) > len(names):
             raise ConfigError(
-                f"{objective} takes at most {len(names)} weights ({', '.join(names)})"
+                f"{objective} takes at most {len(names)} weights ({', '.join(names)}), "
+                f"got {len(values)}"
             )
         weights = dict(zip(names, values, strict=False))
-    spec: dict[str, Any] = {"objective": objective, "weights": dict(weights or {})}
+    checked = {key: real_number(w, f"weights[{key!r}]", minimum=0.0) for key, w in weights.items()}
+    spec: dict[str, Any] = {"objective": objective, "weights": checked}
     spec["constraints"] = _constraints(constraints)
     return spec
 
 
 def _constraints(constraints: Mapping[str, Any] | None) -> dict[str, Any]:
+    if constraints is not None and not isinstance(constraints, Mapping):
+        raise ConfigError(
+            f"constraints must be a dict {{name: value}}, got {type(constraints).__name__}"
+        )
     out: dict[str, Any] = {}
     for key, value in (constraints or {}).items():
+        if key in CONSTRAINT_SWITCHES:
+            if not isinstance(value, (bool, np.bool_)):
+                raise ConfigError(f"constraints[{key!r}] = {value!r} must be True or False")
+            out[key] = bool(value)
+            continue
+        if key not in CONSTRAINT_VALUES:
+            valid = ", ".join((*CONSTRAINT_SWITCHES, *CONSTRAINT_VALUES))
+            raise ConfigError(f"unknown constraint {key!r}; valid: {valid}")
+        minimum, strict = CONSTRAINT_VALUES[key]
+        x = real_number(value, f"constraints[{key!r}]", minimum=minimum, strict=strict)
         if key.endswith("_deg"):
-            out[key[: -len("_deg")]] = float(np.radians(value))
+            out[key[: -len("_deg")]] = math.radians(x)
         else:
-            out[key] = value
+            out[key] = x
     return out
 
 
@@ -90,6 +138,17 @@ class AugmentedModel:
         device: Device | None = None,
         attachment: Attachment | None = None,
     ):
+        if not isinstance(model, HumanModel):
+            raise ConfigError(f"model: expected a HumanModel, got {type(model).__name__}")
+        if not isinstance(gait, Gait):
+            raise ConfigError(f"gait: expected a Gait, got {type(gait).__name__}")
+        if device is not None and not isinstance(device, Device):
+            raise ConfigError(f"device: expected a Device, got {type(device).__name__}")
+        if attachment is not None and not isinstance(attachment, Attachment):
+            raise ConfigError(
+                f"attachment: expected an Attachment, got {type(attachment).__name__}"
+            )
+        p = real_number(p, "p", finite=False)
         if tuple(gait.coordinate_names) != tuple(model.coordinate_names):
             raise ConfigError(
                 "the gait's coordinates do not match the model's: "
@@ -144,9 +203,55 @@ class AugmentedModel:
         """The seat's single-support target ``p W`` (N)."""
         return float(self._core.support_target)
 
-    def reach(self) -> np.ndarray:
-        """``|E − O|`` per sample, ``(n, 2)`` (left, right), at the default attachments (m)."""
-        return self._core.reach()
+    def reach(self, design: Design | None = None) -> np.ndarray:
+        """``|E − O|`` per sample, ``(n, 2)`` (left, right) (m): at the default attachments,
+        or with ``design``'s attachment offsets (MODEL.md §12) when it has any."""
+        if design is None or not design.extended:
+            return self._core.reach()
+        sides = self.model.sides
+        q = self.gait.q
+        o_local = self.o_local + np.array([design.o_dx, design.o_dy])
+        e_local = self.e_local + np.array([design.e_dx, 0.0])
+        o = self.model.point_kinematics(sides.pelvis, o_local, q)[:, :2]
+        return np.column_stack(
+            [
+                np.linalg.norm(self.model.point_kinematics(f, e_local, q)[:, :2] - o, axis=1)
+                for f in sides.feet
+            ]
+        )
+
+    def unreachable_error(
+        self, design: Design, samples: np.ndarray, context: str = ""
+    ) -> InfeasibleDesignError:
+        """The :class:`InfeasibleDesignError` for ``design`` reaching none of ``samples``:
+        names the first sample (index, time) and why (which leg, which length bound)."""
+        samples = np.asarray(samples, dtype=np.int64)
+        k = int(samples[0])
+        reach = self.reach(design)[k]
+        ll, r = design.L, design.r
+        reasons = []
+        for leg, distance in zip(("left", "right"), reach, strict=True):
+            if distance > ll + r:
+                reasons.append(
+                    f"|E − O| = {distance:.3f} m > L + r = {ll + r:.3f} m at the {leg} leg"
+                )
+            elif distance < abs(ll - r):
+                reasons.append(
+                    f"|E − O| = {distance:.3f} m < |L − r| = {abs(ll - r):.3f} m at the {leg} leg"
+                )
+        reason = "; ".join(reasons) or (
+            f"the leg's inverse kinematics fails (|E − O| = {reach[0]:.3f} m left, "
+            f"{reach[1]:.3f} m right; L = {ll:.3f} m, r = {r:.3f} m)"
+        )
+        t = float(self.gait.time[k])
+        hint = ""
+        if max(ll, r) > 3.0:
+            hint = " (lengths are in metres)"
+        message = (
+            f"{context}design ({design}) cannot reach the user's foot at any of the "
+            f"{samples.size} window samples{hint}; first at sample {k} (t = {t:.4f} s): {reason}"
+        )
+        return InfeasibleDesignError(message, sample=k, time=t, reason=reason)
 
     def window(self, which: str | ArrayLike = "SSP_L") -> np.ndarray:
         return self.gait.window(which)
@@ -158,11 +263,16 @@ class AugmentedModel:
         objective: str = "hmil",
         weights: Mapping[str, float] | tuple[float, ...] | None = None,
         constraints: Mapping[str, Any] | None = None,
+        *,
+        require_reachable: bool = False,
     ) -> dict[str, np.ndarray]:
         """Scores designs on the fast path (vectorized over designs, parallel in Rust).
 
         Args:
             designs: a :class:`Design`, or ``(m, 4)``/``(m, 7)`` design vectors (θopt in rad).
+            require_reachable: raise :class:`~robowalk.errors.InfeasibleDesignError` for a
+                design that reaches none of the window's samples (default: score it; its
+                violation is then the reach shortfall).
 
         Returns:
             ``{"cost", "violation", "fx2", "tm_stance2", "knee2", "tm_left2", "tm_right2",
@@ -171,14 +281,37 @@ class AugmentedModel:
         if isinstance(designs, Design):
             x = designs.to_vector()[None, :]
         else:
-            x = np.atleast_2d(np.asarray(designs, dtype=float))
+            x = real_array(designs, "designs")
+            x = x[None, :] if x.ndim == 1 else x
+            if x.ndim != 2 or x.shape[1] not in (4, 7):
+                raise ConfigError(
+                    f"designs has shape {x.shape}; expected (4,), (7,), (m, 4) or (m, 7) "
+                    "design vectors [L, r, R, θopt (rad)] (+ [o_dx, o_dy, e_dx])"
+                )
+            for i, row in enumerate(x):
+                _check_design_row(row, i)
+        idx = self.window(window)
         rows = self._core.evaluate(
             np.ascontiguousarray(x),
-            self.window(window).tolist(),
+            idx.tolist(),
             cost_spec(objective, weights, constraints),
         )
+        if require_reachable:
+            for i in np.flatnonzero(rows[:, 7] == 0):
+                design = Design.from_vector(x[i])
+                reach = self.reach(design)[idx]
+                lo, hi = abs(design.L - design.r), design.L + design.r
+                if np.all(np.any((reach > hi) | (reach < lo), axis=1)):
+                    raise self.unreachable_error(design, idx, f"designs[{i}]: ")
         names = ("cost", "violation", "fx2", "tm_stance2", "knee2", "tm_left2", "tm_right2")
         out = {n: rows[:, i] for i, n in enumerate(names)}
         out["samples"] = rows[:, 7].astype(int)
         out["stance_samples"] = rows[:, 8].astype(int)
         return out
+
+
+def _check_design_row(row: np.ndarray, i: int) -> None:
+    """A design vector's lengths must be positive (θopt and the offsets may be anything)."""
+    for j, name in enumerate(("L", "r", "R")):
+        if row[j] <= 0:
+            raise ConfigError(f"designs[{i}, {j}] ({name}) = {row[j]} m must be positive")

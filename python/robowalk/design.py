@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike
 
-from robowalk.errors import ConfigError
+from robowalk.errors import ConfigError, real_array, real_number
 
 __all__ = [
     "DEFAULT_BOUNDS",
@@ -24,6 +24,9 @@ __all__ = [
     "Device",
     "bounds_arrays",
 ]
+
+#: Largest device length or offset accepted (m): anything longer is a unit mistake (mm).
+MAX_LENGTH = 10.0
 
 #: Design-variable bounds of the paper's search (L, r, R in m; θopt in degrees).
 DEFAULT_BOUNDS: dict[str, tuple[float, float]] = {
@@ -65,14 +68,30 @@ class Design:
     def __post_init__(self) -> None:
         for name in ("L", "r", "R", "theta_opt_deg", "o_dx", "o_dy", "e_dx"):
             value = getattr(self, name)
-            if not isinstance(value, (int, float, np.floating, np.integer)) or not math.isfinite(
-                value
+            if isinstance(value, np.ndarray) and value.ndim == 0:
+                value = value.item()
+            if isinstance(value, (bool, np.bool_)) or not isinstance(
+                value, (int, float, np.floating, np.integer)
             ):
+                raise ConfigError(f"Design.{name} = {value!r} must be a finite number")
+            if not math.isfinite(value):
                 raise ConfigError(f"Design.{name} = {value!r} must be a finite number")
             object.__setattr__(self, name, float(value))
         for name in ("L", "r", "R"):
-            if getattr(self, name) <= 0:
-                raise ConfigError(f"Design.{name} = {getattr(self, name)} m must be positive")
+            value = getattr(self, name)
+            if value <= 0:
+                raise ConfigError(f"Design.{name} = {value} m must be positive")
+            if value > MAX_LENGTH:
+                raise ConfigError(
+                    f"Design.{name} = {value} m is not a plausible device length (at most "
+                    f"{MAX_LENGTH} m); lengths are in metres (0.44, not 440 mm)"
+                )
+        for name in ("o_dx", "o_dy", "e_dx"):
+            if abs(getattr(self, name)) > MAX_LENGTH:
+                raise ConfigError(
+                    f"Design.{name} = {getattr(self, name)} m is not a plausible offset "
+                    f"(|offset| ≤ {MAX_LENGTH} m); lengths are in metres"
+                )
 
     @classmethod
     def intuitive(cls) -> Design:
@@ -117,7 +136,7 @@ class Design:
     @classmethod
     def from_vector(cls, x: ArrayLike) -> Design:
         """From ``[L, r, R, θopt (rad)]`` or the 7-entry extended vector."""
-        v = np.asarray(x, dtype=float)
+        v = real_array(x, "design vector")
         if v.shape not in ((4,), (7,)):
             raise ConfigError(f"a design vector has 4 or 7 entries, got shape {v.shape}")
         extra = dict(zip(("o_dx", "o_dy", "e_dx"), v[4:].tolist(), strict=False))
@@ -145,12 +164,13 @@ class Device:
     m2: float = 1.0
 
     def __post_init__(self) -> None:
-        if not (0.0 < self.theta_r_deg < 180.0):
-            raise ConfigError(f"Device.theta_r_deg = {self.theta_r_deg} must lie in (0, 180)")
+        theta = real_number(self.theta_r_deg, "Device.theta_r_deg", unit="degrees")
+        if not (0.0 < theta < 180.0):
+            raise ConfigError(f"Device.theta_r_deg = {theta} must lie in (0, 180) degrees")
+        object.__setattr__(self, "theta_r_deg", theta)
         for name in ("m1", "m2"):
-            m = getattr(self, name)
-            if not (math.isfinite(m) and m >= 0):
-                raise ConfigError(f"Device.{name} = {m} kg must be finite and ≥ 0")
+            m = real_number(getattr(self, name), f"Device.{name}", minimum=0.0, unit="kg")
+            object.__setattr__(self, name, m)
 
     def to_dict(self, p: float) -> dict[str, float]:
         return {"theta_r": math.radians(self.theta_r_deg), "m1": self.m1, "m2": self.m2, "p": p}
@@ -175,9 +195,14 @@ class Attachment:
             v = getattr(self, name)
             if v is None:
                 continue
-            a = np.asarray(v, dtype=float)
+            a = real_array(v, f"Attachment.{name}", finite=False)
             if a.shape != (2,) or not np.all(np.isfinite(a)):
                 raise ConfigError(f"Attachment.{name} = {v!r} must be two finite numbers (m)")
+            if np.any(np.abs(a) > MAX_LENGTH):
+                raise ConfigError(
+                    f"Attachment.{name} = {v!r} is more than {MAX_LENGTH} m from the body's "
+                    "origin; lengths are in metres"
+                )
 
 
 def bounds_arrays(
@@ -191,6 +216,10 @@ def bounds_arrays(
     table = dict(DEFAULT_BOUNDS)
     if extended:
         table.update(EXTENDED_BOUNDS)
+    if bounds is not None and not isinstance(bounds, Mapping):
+        raise ConfigError(
+            f"bounds must be a dict {{variable: (lower, upper)}}, got {type(bounds).__name__}"
+        )
     for name, pair in (bounds or {}).items():
         if name not in table:
             hint = (
@@ -199,11 +228,23 @@ def bounds_arrays(
             raise ConfigError(
                 f"unknown design variable {name!r} in bounds; valid: {', '.join(table)}{hint}"
             )
-        lo, hi = (float(v) for v in pair)
-        if not (math.isfinite(lo) and math.isfinite(hi) and lo < hi):
-            raise ConfigError(f"bounds[{name!r}] = {pair!r}: need finite lower < upper")
+        if isinstance(pair, (str, bytes)) or not isinstance(pair, (tuple, list, np.ndarray)):
+            raise ConfigError(f"bounds[{name!r}] = {pair!r}: expected a (lower, upper) pair")
+        if len(pair) != 2:
+            raise ConfigError(f"bounds[{name!r}] = {pair!r}: expected a (lower, upper) pair")
+        lo = real_number(pair[0], f"bounds[{name!r}] lower")
+        hi = real_number(pair[1], f"bounds[{name!r}] upper")
+        if not lo < hi:
+            raise ConfigError(
+                f"bounds[{name!r}] = ({lo}, {hi}): the lower bound must be below the upper"
+            )
         if name in ("L", "r", "R") and lo <= 0:
-            raise ConfigError(f"bounds[{name!r}] = {pair!r}: lengths must stay positive")
+            raise ConfigError(f"bounds[{name!r}] = ({lo}, {hi}): lengths must stay positive (m)")
+        if name != "theta_opt_deg" and max(abs(lo), abs(hi)) > MAX_LENGTH:
+            raise ConfigError(
+                f"bounds[{name!r}] = ({lo}, {hi}): lengths beyond {MAX_LENGTH} m are not "
+                "plausible; bounds are in metres"
+            )
         table[name] = (lo, hi)
     names = list(table)
     lower = [table[n][0] for n in names]

@@ -9,7 +9,10 @@ does not know robowalk.
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
+
+import numpy as np
 
 __all__ = [
     "ConfigError",
@@ -64,4 +67,79 @@ class ConfigError(RobowalkError, ValueError):
 
 
 class InfeasibleDesignError(RobowalkError, ValueError):
-    """A design the device cannot realize on this gait (e.g. unreachable at every sample)."""
+    """A design the device cannot realize on this gait (e.g. unreachable at every sample).
+
+    Attributes:
+        sample: the first gait sample index where it fails (or ``None``).
+        time: that sample's time (s), or ``None``.
+        reason: why it fails there, e.g. ``"|E − O| = 0.97 m > L + r = 0.60 m at the
+            left leg"`` (or ``None``).
+    """
+
+    def __init__(
+        self,
+        message: str,
+        *,
+        sample: int | None = None,
+        time: float | None = None,
+        reason: str | None = None,
+    ):
+        super().__init__(message)
+        self.sample = sample
+        self.time = time
+        self.reason = reason
+
+
+# -- the small checks the public functions share ------------------------------------------
+#
+# They turn whatever a caller passes (lists, numpy arrays, numpy scalars, strings, dicts,
+# None...) into floats, or raise a ConfigError that names the argument and what was
+# expected: never a bare TypeError/ValueError from numpy's conversion.
+
+
+def real_array(value: object, name: str, *, finite: bool = True) -> np.ndarray:
+    """``value`` as a float64 array; a :class:`ConfigError` naming ``name`` if it is not
+    numbers (strings, dicts, ragged lists, complex...) or, with ``finite``, not finite."""
+    try:
+        a = np.asarray(value)
+    except (TypeError, ValueError) as e:  # ragged nested lists, odd objects
+        raise ConfigError(f"{name} must be an array of real numbers; {e}") from None
+    if a.dtype.kind not in "biuf":
+        plain = a.dtype.kind == "O" and not isinstance(value, np.ndarray)
+        what = type(value).__name__ if plain else f"dtype {a.dtype}"
+        raise ConfigError(f"{name} must be an array of real numbers, got {what}")
+    a = a.astype(float, copy=False)
+    if finite and a.size and not np.all(np.isfinite(a)):
+        index = tuple(int(i) for i in np.argwhere(~np.isfinite(a))[0])
+        at = f"[{', '.join(map(str, index))}]" if index else ""
+        raise ConfigError(f"{name}{at} = {float(a[index])} is not finite")
+    return a
+
+
+def real_number(
+    value: object,
+    name: str,
+    *,
+    finite: bool = True,
+    minimum: float | None = None,
+    strict: bool = False,
+    unit: str = "",
+) -> float:
+    """``value`` as a float (a Python or numpy number, or a 0-d array); a
+    :class:`ConfigError` naming ``name`` if it is not one (bool, str, None...), not finite,
+    or below ``minimum`` (``strict``: at or below)."""
+    if isinstance(value, (bool, np.bool_)) or not (
+        isinstance(value, (int, float, np.integer, np.floating))
+        or (isinstance(value, np.ndarray) and value.ndim == 0 and value.dtype.kind in "iuf")
+    ):
+        raise ConfigError(f"{name} = {value!r} must be a real number{_unit(unit)}")
+    x = float(value)
+    if finite and not math.isfinite(x):
+        raise ConfigError(f"{name} = {x} must be finite")
+    if minimum is not None and (x <= minimum if strict else x < minimum):
+        raise ConfigError(f"{name} = {x}{_unit(unit)} must be {'>' if strict else '≥'} {minimum}")
+    return x
+
+
+def _unit(unit: str) -> str:
+    return f" ({unit})" if unit else ""

@@ -21,13 +21,23 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from robowalk import datasets
-from robowalk.errors import ConfigError, LoadsFileError, MotionFileError
+from robowalk.errors import (
+    ConfigError,
+    GaitDataError,
+    LoadsFileError,
+    MotionFileError,
+    real_array,
+    real_number,
+)
 from robowalk.io.loads import ExternalLoads, read_external_loads
 from robowalk.io.storage import Storage, read_storage
 from robowalk.model import HumanModel, PointLoad
 from robowalk.smoothing import Smoothed, loads_at, smooth_opensim, smooth_scipy
 
 __all__ = ["PHASES", "Gait", "contact_from_kinematics", "phases_from_contact"]
+
+#: Most samples a resampled gait may have.
+_MAX_SAMPLES = 10_000_000
 
 #: The phase labels, in the order of their codes (0..3) in the core.
 PHASES = ("DSP", "SSP_L", "SSP_R", "FLIGHT")
@@ -54,6 +64,56 @@ class Gait:
     coordinate_names: tuple[str, ...]
     loads: tuple[PointLoad, ...] = ()
     source: dict[str, str] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        """Checks the arrays agree (shapes, finite values, increasing time, phase labels)."""
+        names = tuple(self.coordinate_names)
+        if not all(isinstance(c, str) for c in names):
+            raise GaitDataError(f"Gait.coordinate_names must be strings, got {names!r}")
+        time = real_array(self.time, "Gait.time", finite=False)
+        if time.ndim != 1 or time.size == 0:
+            raise GaitDataError(f"Gait.time must be a 1-D array of ≥ 1 samples, got {time.shape}")
+        bad = np.flatnonzero(~np.isfinite(time))
+        if bad.size:
+            raise GaitDataError(f"Gait.time[{bad[0]}] = {time[bad[0]]} is not finite")
+        steps = np.flatnonzero(np.diff(time) <= 0)
+        if steps.size:
+            i = int(steps[0]) + 1
+            raise GaitDataError(
+                f"Gait.time must be strictly increasing, but sample {i} ({float(time[i])} s) "
+                f"does not come after sample {i - 1} ({float(time[i - 1])} s)"
+            )
+        n, k = time.size, len(names)
+        object.__setattr__(self, "time", time)
+        object.__setattr__(self, "coordinate_names", names)
+        for attr in ("q", "qd", "qdd"):
+            a = real_array(getattr(self, attr), f"Gait.{attr}", finite=False)
+            if a.shape != (n, k):
+                raise GaitDataError(
+                    f"Gait.{attr} has shape {a.shape}; expected ({n}, {k}) (samples × coordinates)"
+                )
+            if not np.all(np.isfinite(a)):
+                i, j = (int(v) for v in np.argwhere(~np.isfinite(a))[0])
+                raise GaitDataError(
+                    f"Gait.{attr}[{i}, {j}] = {a[i, j]} is not finite (sample {i}, "
+                    f"t = {float(time[i])} s, coordinate {names[j]!r})"
+                )
+            object.__setattr__(self, attr, a)
+        phase = np.asarray(self.phase)
+        if phase.shape != (n,):
+            raise GaitDataError(f"Gait.phase has shape {phase.shape}; expected ({n},)")
+        unknown = np.flatnonzero(~np.isin(phase, PHASES))
+        if unknown.size:
+            i = int(unknown[0])
+            raise GaitDataError(
+                f"Gait.phase[{i}] = {str(phase[i])!r}: expected one of {', '.join(PHASES)}"
+            )
+        object.__setattr__(self, "phase", phase.astype("<U6"))
+        loads = tuple(self.loads)
+        for i, load in enumerate(loads):
+            if not isinstance(load, PointLoad):
+                raise GaitDataError(f"Gait.loads[{i}]: expected a PointLoad, got {load!r}")
+        object.__setattr__(self, "loads", loads)
 
     # -- construction ---------------------------------------------------------------
 
@@ -88,6 +148,21 @@ class Gait:
                 ``"auto"`` (GRF when given).
         """
         model = HumanModel.default() if model is None else model
+        if not isinstance(model, HumanModel):
+            raise ConfigError(f"model: expected a HumanModel, got {type(model).__name__}")
+        if not isinstance(motion_path, (str, os.PathLike)):
+            raise MotionFileError(
+                None, f"motion_path: expected a file path (str or os.PathLike), got {motion_path!r}"
+            )
+        if grf is not None and not isinstance(grf, (str, os.PathLike)):
+            raise LoadsFileError(
+                None, f"grf: expected an ExternalLoads .xml path (or None), got {grf!r}"
+            )
+        lowpass_hz = real_number(lowpass_hz, "lowpass_hz", finite=False)
+        grf_threshold = real_number(grf_threshold, "grf_threshold", finite=False)
+        contact_tolerance = real_number(contact_tolerance, "contact_tolerance", finite=False)
+        if resample_hz is not None:
+            resample_hz = real_number(resample_hz, "resample_hz", finite=False)
         storage = read_storage(motion_path)
         values = _coordinates_from(storage, model)
         smoothed = _smooth(storage.time, values, lowpass_hz, method, resample_hz)
@@ -145,9 +220,16 @@ class Gait:
                     "or sample indices"
                 )
         else:
-            idx = _explicit_window(np.asarray(which), self.n_samples)
+            try:
+                explicit = np.asarray(which)
+            except (TypeError, ValueError):
+                explicit = np.asarray(None)
+            if explicit.ndim == 1 and explicit.size == 0:
+                raise ConfigError("window: the index list is empty (a window needs ≥ 1 sample)")
+            idx = _explicit_window(explicit, self.n_samples)
         if idx.size == 0:
-            raise ConfigError(f"window {which!r} has no samples in this gait")
+            what = repr(which) if isinstance(which, str) else "the boolean mask"
+            raise ConfigError(f"window {what} has no samples in this gait")
         return idx.astype(np.int64)
 
     def segments(self, label: str) -> list[tuple[int, int]]:
@@ -199,6 +281,14 @@ def _check_units(
     peak = np.abs(values[:, rotational]).max(axis=0)
     worst = int(np.argmax(peak))
     name = [n for n, r in zip(names, rotational, strict=True) if r][worst]
+    if storage.in_degrees is True and 0.0 < peak[worst] < np.deg2rad(np.pi):
+        # Every angle of the file is below π "degrees": a radians file marked inDegrees=yes.
+        warnings.warn(
+            f"{storage.path}: the file says inDegrees=yes but no angle exceeds "
+            f"{np.rad2deg(peak[worst]):.2f}° ({name} peaks at that); angles this small suggest "
+            "the file is in radians (set inDegrees=no in its header)",
+            stacklevel=4,
+        )
     if peak[worst] > np.pi:
         declared = "inDegrees=no" if storage.in_degrees is False else "no inDegrees header"
         if storage.in_degrees is not True:
@@ -217,6 +307,17 @@ def _smooth(
     if resample_hz is not None:
         if not (np.isfinite(resample_hz) and resample_hz > 0):
             raise ConfigError(f"resample_hz = {resample_hz} must be a positive rate (Hz)")
+        count = (time[-1] - time[0]) * resample_hz + 1
+        if count < 2:
+            raise ConfigError(
+                f"resample_hz = {resample_hz} Hz gives fewer than 2 samples over the motion's "
+                f"{time[-1] - time[0]:.4g} s"
+            )
+        if count > _MAX_SAMPLES:
+            raise ConfigError(
+                f"resample_hz = {resample_hz} Hz gives {count:.3g} samples over the motion's "
+                f"{time[-1] - time[0]:.4g} s; at most {_MAX_SAMPLES}"
+            )
         eval_time = np.arange(time[0], time[-1] + 0.5 / resample_hz, 1.0 / resample_hz)
         eval_time = eval_time[eval_time <= time[-1] + 1e-12]
     if method == "opensim":
@@ -251,6 +352,7 @@ def _measured_loads(
                 f"ExternalForce {spec.name!r} is applied to {spec.applied_to_body!r}, "
                 f"which is not a body of model {model.name!r}",
             ) from None
+        _check_coverage(loads.path, spec.name, ext.time, smoothed.time)
         force = loads_at(ext.time, ext.force[:, :2], smoothed.time)
         point = (
             np.zeros_like(force)
@@ -264,6 +366,26 @@ def _measured_loads(
         )
         out.append(PointLoad(spec.applied_to_body, point, force, torque))
     return tuple(out)
+
+
+def _check_coverage(path: str, name: str, data_time: np.ndarray, times: np.ndarray) -> None:
+    """Refuses loads whose data do not overlap the motion; warns if they cover only part."""
+    t0, t1 = float(data_time[0]), float(data_time[-1])
+    m0, m1 = float(times[0]), float(times[-1])
+    step = float(np.median(np.diff(data_time))) if data_time.size > 1 else 0.0
+    if m1 < t0 - step or m0 > t1 + step:
+        raise LoadsFileError(
+            path,
+            f"ExternalForce {name!r}: its data cover {t0:.4g}–{t1:.4g} s but the motion spans "
+            f"{m0:.4g}–{m1:.4g} s (no overlap: is it the GRF of another trial?)",
+        )
+    if m0 < t0 - step or m1 > t1 + step:
+        warnings.warn(
+            f"{path}: ExternalForce {name!r} covers {t0:.4g}–{t1:.4g} s but the motion spans "
+            f"{m0:.4g}–{m1:.4g} s; the loads are extrapolated outside their data "
+            "(as OpenSim does)",
+            stacklevel=5,
+        )
 
 
 # -- phases -----------------------------------------------------------------------------
@@ -326,6 +448,10 @@ def _explicit_window(which: np.ndarray, n: int) -> np.ndarray:
         return np.flatnonzero(which)
     if which.ndim != 1 or not np.issubdtype(which.dtype, np.integer):
         raise ConfigError("a window is a phase name, a boolean mask, or 1-D integer indices")
-    if which.size and (which.min() < 0 or which.max() >= n):
-        raise ConfigError(f"window indices must lie in [0, {n - 1}]")
+    outside = np.flatnonzero((which < 0) | (which >= n))
+    if outside.size:
+        raise ConfigError(
+            f"window index {int(which[outside[0]])} (position {int(outside[0])}) is outside "
+            f"the gait's samples [0, {n - 1}]"
+        )
     return which

@@ -65,7 +65,18 @@ def inverse_dynamics(model: HumanModel, gait: Gait, loads: str = "measured") -> 
         loads: ``"measured"`` applies the gait's ExternalLoads (as OpenSim's tool does);
             ``"none"`` applies nothing (then the pelvis rows carry the whole GRF).
     """
-    if loads not in ("measured", "none"):
+    if not isinstance(model, HumanModel):
+        raise ConfigError(f"model: expected a HumanModel, got {type(model).__name__}")
+    if not isinstance(gait, Gait):
+        raise ConfigError(f"gait: expected a Gait, got {type(gait).__name__}")
+    if tuple(gait.coordinate_names) != model.coordinate_names:
+        missing = [c for c in model.coordinate_names if c not in gait.coordinate_names]
+        raise ConfigError(
+            f"the gait's coordinates do not match model {model.name!r}"
+            + (f" (missing {', '.join(missing)})" if missing else " (different order)")
+            + "; read the gait with Gait.from_opensim(..., model=model)"
+        )
+    if not isinstance(loads, str) or loads not in ("measured", "none"):
         raise ConfigError(f"loads {loads!r}: expected 'measured' or 'none'")
     if loads == "measured" and not gait.loads:
         raise ConfigError("this gait has no measured loads (give Gait.from_opensim a grf= .xml)")

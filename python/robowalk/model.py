@@ -24,7 +24,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from robowalk import _core, datasets
-from robowalk.errors import ConfigError
+from robowalk.errors import ConfigError, GaitDataError, ModelFileError, real_array
 from robowalk.io.osim import read_osim
 from robowalk.model_spec import ModelSpec
 
@@ -82,6 +82,10 @@ class HumanModel:
         translations' value at knee angle 0. Raises :class:`~robowalk.errors.ModelFileError`
         naming the joint/body/field for anything outside the planar subset.
         """
+        if not isinstance(path, (str, os.PathLike)):
+            raise ModelFileError(
+                None, f"from_osim(path): expected a file path (str or os.PathLike), got {path!r}"
+            )
         return cls(read_osim(path))
 
     @classmethod
@@ -146,6 +150,10 @@ class HumanModel:
 
     def body_index(self, name: str) -> int:
         """Index (in the core's expanded tree) of a body or OpenSim frame name."""
+        if not isinstance(name, str):
+            raise ConfigError(
+                f"body {name!r}: expected a body or frame name (str) of model {self.name!r}"
+            )
         return int(self._core.body_index(name))
 
     def is_rotational(self) -> np.ndarray:
@@ -227,6 +235,11 @@ class HumanModel:
         states, single = self._states(q, qd, qdd)
         if not single:
             raise ConfigError("newton_euler takes one state: q, qd, qdd of shape (dof,)")
+        if loads is not None:
+            nb = int(self._core.body_count)
+            if isinstance(loads, np.ndarray) and loads.shape == (nb, 3):
+                loads = loads[None]
+            loads = self._wrenches(loads, 1)[0]
         return self._core.newton_euler(*(s[0] for s in states), loads)
 
     def mass_matrix(self, q: ArrayLike) -> np.ndarray:
@@ -237,11 +250,11 @@ class HumanModel:
 
     def bias_forces(self, q: ArrayLike, qd: ArrayLike) -> np.ndarray:
         """``C(q, q̇) + G(q)`` at one state (N·m / N)."""
-        return self._core.bias_forces(_vector(q, self.dof, "q"), _vector(qd, self.dof, "qd"))
+        return self._core.bias_forces(self._state(q, "q"), self._state(qd, "qd"))
 
     def gravity_forces(self, q: ArrayLike) -> np.ndarray:
         """``G(q)`` at one configuration (N·m / N)."""
-        return self._core.gravity_forces(_vector(q, self.dof, "q"))
+        return self._core.gravity_forces(self._state(q, "q"))
 
     # -- kinematics -----------------------------------------------------------------
 
@@ -286,7 +299,7 @@ class HumanModel:
     def point_jacobian(self, body: str, point: ArrayLike, q: ArrayLike) -> np.ndarray:
         """The ``(2, dof)`` Jacobian of a body-fixed point at one configuration."""
         index, local = self._local_point(body, point)
-        return self._core.point_jacobian(_vector(q, self.dof, "q"), index, local)
+        return self._core.point_jacobian(self._state(q, "q"), index, local)
 
     def body_poses(self, q: ArrayLike) -> dict[str, np.ndarray]:
         """Each body's pose in ground: ``{name: (n, 3) or (3,)}`` = x, y (m), angle (rad)."""
@@ -304,6 +317,10 @@ class HumanModel:
     def _local_point(self, body: str, point: ArrayLike) -> tuple[int, tuple[float, float]]:
         """A point given in an OpenSim body frame, in its canonical body's frame."""
         p = _vector(point, 2, "point")
+        if not isinstance(body, str):
+            raise ConfigError(
+                f"body {body!r}: expected a body or frame name (str) of model {self.name!r}"
+            )
         frame = self._core.frame(body)
         if frame is None:
             return self.body_index(body), (float(p[0]), float(p[1]))
@@ -312,12 +329,25 @@ class HumanModel:
         return int(index), (float(x + c * p[0] - s * p[1]), float(y + s * p[0] + c * p[1]))
 
     def _configurations(self, q: ArrayLike, name: str = "q") -> tuple[np.ndarray, bool]:
-        a = np.asarray(q, dtype=float)
+        a = real_array(q, name, finite=False)
         if a.ndim == 1 and a.shape[0] == self.dof:
-            return np.ascontiguousarray(a[None, :]), True
-        if a.ndim == 2 and a.shape[1] == self.dof:
-            return np.ascontiguousarray(a), False
-        raise ConfigError(f"{name} has shape {a.shape}; expected ({self.dof},) or (n, {self.dof})")
+            single, a = True, a[None, :]
+        elif a.ndim == 2 and a.shape[1] == self.dof:
+            single = False
+        else:
+            raise ConfigError(
+                f"{name} has shape {a.shape}; expected ({self.dof},) or (n, {self.dof})"
+            )
+        _check_finite(a, name, self.coordinate_names)
+        return np.ascontiguousarray(a), single
+
+    def _state(self, q: ArrayLike, name: str) -> np.ndarray:
+        """One state ``(dof,)``, checked."""
+        a = real_array(q, name, finite=False)
+        if a.shape != (self.dof,):
+            raise ConfigError(f"{name} has shape {a.shape}; expected ({self.dof},)")
+        _check_finite(a[None, :], name, self.coordinate_names)
+        return np.ascontiguousarray(a)
 
     def _states(
         self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike
@@ -339,35 +369,58 @@ class HumanModel:
             return None
         nb = int(self._core.body_count)
         if isinstance(loads, np.ndarray):
-            a = np.ascontiguousarray(loads, dtype=float)
+            a = real_array(loads, "loads", finite=False)
             if a.shape != (n, nb, 3):
                 raise ConfigError(f"loads array has shape {a.shape}; expected ({n}, {nb}, 3)")
-            return a
+            if a.size:
+                _check_finite(a.reshape(n, -1), "loads")
+            return np.ascontiguousarray(a)
+        if isinstance(loads, (str, bytes, PointLoad)) or not isinstance(loads, Sequence):
+            raise ConfigError(
+                f"loads: expected a list of PointLoad or an ({n}, {nb}, 3) array, "
+                f"got {type(loads).__name__}"
+            )
         out = np.zeros((n, nb, 3))
         for i, load in enumerate(loads):
+            if not isinstance(load, PointLoad):
+                raise ConfigError(f"loads[{i}]: expected a PointLoad, got {type(load).__name__}")
             body = self.body_index(load.body)
             p = _series(load.point, n, 2, f"loads[{i}].point")
             f = _series(load.force, n, 2, f"loads[{i}].force")
-            t = np.broadcast_to(np.asarray(load.torque, dtype=float), (n,))
+            t = _series(load.torque, n, None, f"loads[{i}].torque")
             out[:, body, 0] += t + p[:, 0] * f[:, 1] - p[:, 1] * f[:, 0]
             out[:, body, 1:] += f
         return out
 
 
 def _vector(a: ArrayLike, n: int, name: str) -> np.ndarray:
-    v = np.ascontiguousarray(a, dtype=float)
+    v = np.ascontiguousarray(real_array(a, name))
     if v.shape != (n,):
         raise ConfigError(f"{name} has shape {v.shape}; expected ({n},)")
     return v
 
 
-def _series(a: ArrayLike, n: int, width: int, name: str) -> np.ndarray:
-    v = np.asarray(a, dtype=float)
-    if v.shape == (width,):
-        return np.broadcast_to(v, (n, width))
-    if v.shape != (n, width):
-        raise ConfigError(f"{name} has shape {v.shape}; expected ({width},) or ({n}, {width})")
+def _series(a: ArrayLike, n: int, width: int | None, name: str) -> np.ndarray:
+    """A per-sample series ``(n, width)`` (``(n,)`` when ``width`` is None), or one value
+    for every sample; non-finite values are a :class:`GaitDataError` naming the sample."""
+    v = real_array(a, name, finite=False)
+    one, many = ((), (n,)) if width is None else ((width,), (n, width))
+    if v.shape == one:
+        v = np.broadcast_to(v, many)
+    elif v.shape != many:
+        expected = "a number" if width is None else f"({width},)"
+        raise ConfigError(f"{name} has shape {v.shape}; expected {expected} or {many}")
+    if v.size:
+        _check_finite(v.reshape(n, -1), name)
     return v
+
+
+def _check_finite(a: np.ndarray, name: str, columns: Sequence[str] | None = None) -> None:
+    """Raises a :class:`GaitDataError` naming the first non-finite ``a[sample, column]``."""
+    if a.size and not np.all(np.isfinite(a)):
+        i, j = (int(v) for v in np.argwhere(~np.isfinite(a))[0])
+        column = f"coordinate {columns[j]!r}" if columns is not None else f"column {j}"
+        raise GaitDataError(f"{name}[{i}, {j}] = {a[i, j]} is not finite (sample {i}, {column})")
 
 
 def _find_sides(model: HumanModel) -> Sides:

@@ -20,10 +20,10 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike
 
-from robowalk.analysis import Analysis, analyze
+from robowalk.analysis import Analysis, _nanmean, analyze
 from robowalk.augmented import AugmentedModel, cost_spec
 from robowalk.design import Attachment, Design, Device, bounds_arrays
-from robowalk.errors import ConfigError
+from robowalk.errors import ConfigError, InfeasibleDesignError, real_number
 from robowalk.gait import Gait
 from robowalk.model import HumanModel
 
@@ -139,21 +139,37 @@ def optimize(
         time_budget: stop after this many seconds; stall_iterations: stop after this
             many iterations without improvement.
     """
-    if strategy not in STRATEGIES:
+    if not isinstance(strategy, str) or strategy not in STRATEGIES:
         raise ConfigError(f"strategy {strategy!r}: expected one of {', '.join(STRATEGIES)}")
-    _check_count("particles", particles)
-    _check_count("iterations", iterations)
-    _check_count("iterations_per_sample", iterations_per_sample)
+    _check_count("particles", particles, MAX_PARTICLES)
+    _check_count("iterations", iterations, MAX_ITERATIONS)
+    _check_count("iterations_per_sample", iterations_per_sample, MAX_ITERATIONS)
+    if not (isinstance(progress, bool) or callable(progress)):
+        raise ConfigError(
+            f"progress = {progress!r}: expected True, False or a callable "
+            "f(iteration, total, best_cost, best_violation, nfev)"
+        )
+    if not isinstance(model, (HumanModel, AugmentedModel)):
+        raise ConfigError(
+            f"model: expected a HumanModel or an AugmentedModel, got {type(model).__name__}"
+        )
     aug = (
         model
         if isinstance(model, AugmentedModel)
         else _augmented(model, gait, p, device, attachment)
     )
-    names, lower, upper = bounds_arrays(bounds, extended)
+    names, lower, upper = bounds_arrays(bounds, bool(extended))
     idx = aug.window(window)
     spec = cost_spec(STRATEGIES[strategy], weights, constraints)
     settings = _pso_settings(particles, iterations, seed, pso, time_budget, stall_iterations)
+    if not extended:
+        _check_reachable_box(aug, idx, names, lower, upper)
     total = iterations_per_sample * idx.size if strategy == "per-sample" else iterations
+    if total > MAX_ITERATIONS:
+        raise ConfigError(
+            f"iterations_per_sample = {iterations_per_sample} × {idx.size} window samples = "
+            f"{total} iterations; at most {MAX_ITERATIONS}"
+        )
     start = time.perf_counter()
     with _ProgressReporter(progress, total, strategy) as report:
         raw = aug._core.optimize(
@@ -161,14 +177,23 @@ def optimize(
         )
     wall = time.perf_counter() - start
     best = Design.from_vector(raw["x"])
-    analysis = analyze(
-        aug,
-        design=best,
-        window=idx,
-        objective=STRATEGIES[strategy],
-        weights=weights,
-        constraints=constraints,
-    )
+    try:
+        analysis = analyze(
+            aug,
+            design=best,
+            window=idx,
+            objective=STRATEGIES[strategy],
+            weights=weights,
+            constraints=constraints,
+        )
+    except InfeasibleDesignError as e:
+        raise InfeasibleDesignError(
+            f"no design within the bounds reaches the user's feet at any window sample: the "
+            f"best one found by {strategy!r}: {e}",
+            sample=e.sample,
+            time=e.time,
+            reason=e.reason,
+        ) from None
     ev = raw["evaluation"]
     history = _history(raw)
     return OptimizeResult(
@@ -190,9 +215,52 @@ def optimize(
     )
 
 
-def _check_count(name: str, value: int) -> None:
-    if not isinstance(value, (int, np.integer)) or isinstance(value, bool) or value < 1:
+#: Largest swarm accepted (the core allocates the swarm up front).
+MAX_PARTICLES = 1_000_000
+#: Largest number of PSO iterations accepted (in total for strategy 1).
+MAX_ITERATIONS = 100_000_000
+
+
+def _check_count(name: str, value: int, maximum: int) -> None:
+    if not isinstance(value, (int, np.integer)) or isinstance(value, (bool, np.bool_)):
         raise ConfigError(f"{name} = {value!r} must be an integer ≥ 1")
+    if value < 1:
+        raise ConfigError(f"{name} = {value!r} must be an integer ≥ 1")
+    if value > maximum:
+        raise ConfigError(f"{name} = {value!r} is too large (at most {maximum})")
+
+
+def _check_reachable_box(
+    aug: AugmentedModel, idx: np.ndarray, names: list[str], lower: list[float], upper: list[float]
+) -> None:
+    """Fails early when no (L, r) in the bounds reaches both feet at any window sample."""
+    (l_lo, l_hi), (r_lo, r_hi) = (
+        (lower[names.index(v)], upper[names.index(v)]) for v in ("L", "r")
+    )
+    # The smallest |L − r| over the box: 0 when the intervals overlap.
+    gap = max(l_lo - r_hi, r_lo - l_hi, 0.0)
+    reach = aug.reach()[idx]
+    ok = np.all((reach <= l_hi + r_hi) & (reach >= gap), axis=1)
+    if ok.any():
+        return
+    k = int(idx[0])
+    far = reach[0].max()
+    if far > l_hi + r_hi:
+        leg = ("left", "right")[int(np.argmax(reach[0]))]
+        reason = f"|E − O| = {far:.3f} m > L + r ≤ {l_hi + r_hi:.3f} m at the {leg} leg"
+    else:
+        near = reach[0].min()
+        leg = ("left", "right")[int(np.argmin(reach[0]))]
+        reason = f"|E − O| = {near:.3f} m < |L − r| ≥ {gap:.3f} m at the {leg} leg"
+    t = float(aug.gait.time[k])
+    raise InfeasibleDesignError(
+        f"no design within the bounds L ∈ [{l_lo}, {l_hi}] m, r ∈ [{r_lo}, {r_hi}] m reaches "
+        f"the user's feet at any of the {idx.size} window samples; first at sample {k} "
+        f"(t = {t:.4f} s): {reason}",
+        sample=k,
+        time=t,
+        reason=reason,
+    )
 
 
 def _augmented(
@@ -202,6 +270,8 @@ def _augmented(
     device: Device | None,
     attachment: Attachment | None,
 ) -> AugmentedModel:
+    if gait is not None and not isinstance(gait, Gait):
+        raise ConfigError(f"gait: expected a Gait, got {type(gait).__name__}")
     return AugmentedModel(
         model, gait if gait is not None else Gait.default(model), p, device, attachment
     )
@@ -215,8 +285,14 @@ def _pso_settings(
     time_budget: float | None,
     stall_iterations: int | None,
 ) -> dict[str, Any]:
-    if not isinstance(seed, (int, np.integer)) or isinstance(seed, bool) or seed < 0:
-        raise ConfigError(f"seed = {seed!r} must be a non-negative integer")
+    if (
+        not isinstance(seed, (int, np.integer))
+        or isinstance(seed, (bool, np.bool_))
+        or not 0 <= seed < 2**64
+    ):
+        raise ConfigError(f"seed = {seed!r} must be an integer in [0, 2**64)")
+    if pso is not None and not isinstance(pso, Mapping):
+        raise ConfigError(f"pso must be a dict of PSO settings, got {type(pso).__name__}")
     settings: dict[str, Any] = {
         "particles": int(particles),
         "iterations": int(iterations),
@@ -224,8 +300,9 @@ def _pso_settings(
     }
     settings.update(dict(pso or {}))
     if time_budget is not None:
-        settings["time_budget"] = float(time_budget)
+        settings["time_budget"] = real_number(time_budget, "time_budget", minimum=0.0, strict=True)
     if stall_iterations is not None:
+        _check_count("stall_iterations", stall_iterations, MAX_ITERATIONS)
         settings["stall_iterations"] = int(stall_iterations)
     return settings
 
@@ -380,11 +457,13 @@ def _cell(value: Any, fmt: str) -> str:
 def _row(name: str, a: Analysis, result: OptimizeResult | None) -> dict[str, Any]:
     s = a.summary()
     stance = 0 if np.all(a.phase == "SSP_L") else None
-    knee = s["mean_knee_torque_left"] if stance == 0 else float(np.nanmean(a.mean_knee_torque))
+    knee = (
+        s["mean_knee_torque_left"] if stance == 0 else float(_nanmean(a.mean_knee_torque, axis=0))
+    )
     knee_wo = (
         s["mean_knee_torque_left_without"]
         if stance == 0
-        else float(np.nanmean(a.mean_knee_torque_without))
+        else float(_nanmean(a.mean_knee_torque_without, axis=0))
     )
     return {
         "design": name,
@@ -431,7 +510,8 @@ def compare(
     model = model or HumanModel.default()
     gait = gait or Gait.default(model)
     aug = AugmentedModel(model, gait, p, kwargs.pop("device", None), kwargs.pop("attachment", None))
-    intuitive = analyze(aug, design=Design.intuitive(), window=window)
+    # The intuitive design is a reference row: reported (NaN) even where it cannot reach.
+    intuitive = analyze(aug, design=Design.intuitive(), window=window, require_reachable=False)
     results = {
         s: optimize(
             aug,
