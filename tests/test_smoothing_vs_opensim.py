@@ -20,13 +20,13 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-
-osim = pytest.importorskip("opensim")
-
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+
 from robowalk.errors import GaitDataError
 from robowalk.smoothing import Smoothed, loads_at, smooth_opensim, smooth_scipy
+
+osim = pytest.importorskip("opensim")
 
 DATA = Path(__file__).resolve().parents[1] / "python" / "robowalk" / "data"
 IK = DATA / "subject01_walk_IK.mot"
@@ -92,10 +92,7 @@ def _opensim_pipeline(sto, cutoff: float, t_range: tuple[float, float], model=No
     times = _storage_times(sto)[i0 : i1 + 1]
     out = np.array(
         [
-            [
-                [splines.evaluate(j, d, t) for j in range(splines.getSize())]
-                for d in range(3)
-            ]
+            [[splines.evaluate(j, d, t) for j in range(splines.getSize())] for d in range(3)]
             for t in times
         ]
     )
@@ -117,9 +114,7 @@ def _assert_matches(res: Smoothed, ref, tol: dict[str, float] | float) -> None:
     ):
         limit = tol[name] if isinstance(tol, dict) else tol
         err = _rel_err(ours, theirs)
-        assert err.max() <= limit, (
-            f"{name}: relative error {err.max():.3g} > {limit:.1g} ({err})"
-        )
+        assert err.max() <= limit, f"{name}: relative error {err.max():.3g} > {limit:.1g} ({err})"
 
 
 @pytest.fixture(scope="module")
@@ -141,9 +136,7 @@ def test_bundled_walk_q_qd_qdd_equal_inverse_dynamics_tool_pipeline(walk):
     to_rad = np.where(rot, math.pi / 180.0, 1.0)
     # OpenSim converts after filtering; the pipeline is linear, so either order works.
     after = smooth_opensim(t, y, 6.0)
-    after = Smoothed(
-        after.time, after.q * to_rad, after.qd * to_rad, after.qdd * to_rad
-    )
+    after = Smoothed(after.time, after.q * to_rad, after.qd * to_rad, after.qdd * to_rad)
     _assert_matches(after, ref, TOL_BUNDLED)
     before = smooth_opensim(t, y * to_rad, 6.0)
     _assert_matches(before, ref, TOL_BUNDLED)
@@ -164,9 +157,7 @@ def test_explicit_eval_time_matches_gcvspline_evaluation(walk):
     te = np.linspace(-1.4, 3.9, 37)  # beyond both ends of the padded series, too
     res = smooth_opensim(t, y, 6.0, eval_time=te)
     for d, ours in enumerate((res.q, res.qd, res.qdd)):
-        ref = np.array(
-            [[splines.evaluate(j, d, x) for j in range(splines.getSize())] for x in te]
-        )
+        ref = np.array([[splines.evaluate(j, d, x) for j in range(splines.getSize())] for x in te])
         assert _rel_err(ours, ref).max() <= 1e-10
 
 
@@ -180,9 +171,7 @@ def test_evaluation_times_are_the_tool_output_times(walk):
     assert res.time.shape == t_id.shape == (151,)
     assert np.max(np.abs(res.time - t_id)) <= PRINT_HALF_ULP
     # -0.0000005 = -1.25 + 75·dt_min, the padded series resampled at the smallest step
-    assert res.time[0] < 0.0 and res.time[0] == pytest.approx(
-        -5.000000125e-07, abs=1e-15
-    )
+    assert res.time[0] < 0.0 and res.time[0] == pytest.approx(-5.000000125e-07, abs=1e-15)
 
 
 # --------------------------------------------------------------------------- #
@@ -210,9 +199,7 @@ def _synthetic(n: int, t: np.ndarray, seed: int) -> np.ndarray:
 
 @pytest.mark.parametrize("n", [6, 7, 40, 151])
 def test_exactly_uniform_sampling_without_resampling_matches_opensim(n):
-    t = (
-        np.arange(n) * 0.015625
-    )  # dyadic step: avgDt == dtMin, lowpassIIR skips resample
+    t = np.arange(n) * 0.015625  # dyadic step: avgDt == dtMin, lowpassIIR skips resample
     y = _synthetic(n, t, n)
     ref = _opensim_pipeline(_make_storage(t, y), 8.0, (t[0], t[-1]))
     res = smooth_opensim(t, y, 8.0)
@@ -251,15 +238,9 @@ def test_jittered_unfiltered_matches_opensim():
 # --------------------------------------------------------------------------- #
 def _external_force_values(ef, times: np.ndarray) -> dict[str, np.ndarray]:
     return {
-        "force": np.array(
-            [[ef.getForceAtTime(x).get(c) for c in range(3)] for x in times]
-        ),
-        "point": np.array(
-            [[ef.getPointAtTime(x).get(c) for c in range(3)] for x in times]
-        ),
-        "torque": np.array(
-            [[ef.getTorqueAtTime(x).get(c) for c in range(3)] for x in times]
-        ),
+        "force": np.array([[ef.getForceAtTime(x).get(c) for c in range(3)] for x in times]),
+        "point": np.array([[ef.getPointAtTime(x).get(c) for c in range(3)] for x in times]),
+        "torque": np.array([[ef.getTorqueAtTime(x).get(c) for c in range(3)] for x in times]),
     }
 
 
@@ -321,9 +302,7 @@ def test_loads_at_equals_external_force_for_few_rows(n):
 # --------------------------------------------------------------------------- #
 # end to end: OpenSim's own tool vs OpenSim's solver fed with our kinematics
 # --------------------------------------------------------------------------- #
-def test_tool_generalized_forces_reproduced_from_our_kinematics(
-    walk, tmp_path, monkeypatch
-):
+def test_tool_generalized_forces_reproduced_from_our_kinematics(walk, tmp_path, monkeypatch):
     t, y, labels, _, rot = walk
     import shutil
 
@@ -357,9 +336,7 @@ def test_tool_generalized_forces_reproduced_from_our_kinematics(
         for other in labels:
             cs.get(other).setSpeedValue(state, 0.0)
         cs.get(name).setSpeedValue(state, 1.0)
-        u_index.append(
-            int(np.argmax([state.getU().get(i) for i in range(state.getNU())]))
-        )
+        u_index.append(int(np.argmax([state.getU().get(i) for i in range(state.getNU())])))
     solver = osim.InverseDynamicsSolver(model)
     tau = np.empty_like(q)
     for i, time in enumerate(res.time):
@@ -374,7 +351,7 @@ def test_tool_generalized_forces_reproduced_from_our_kinematics(
         tau[i] = [out.get(u_index[j]) for j in range(len(labels))]
     order = [
         tool_labels.index(n + ("_moment" if r else "_force"))
-        for n, r in zip(labels, rot)
+        for n, r in zip(labels, rot, strict=True)
     ]
     assert np.max(np.abs(t_tool - res.time)) <= PRINT_HALF_ULP
     assert np.max(np.abs(tau_tool[:, order] - tau)) <= PRINT_HALF_ULP + 1e-9

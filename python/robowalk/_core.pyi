@@ -70,7 +70,12 @@ class Model:
         loads: Array | None = None,
     ) -> Array: ...
     def contact_solve_full(
-        self, q: Array, qd: Array, qdd: Array, feet: list[int], local: tuple[float, float] = (0.0, 0.0)
+        self,
+        q: Array,
+        qd: Array,
+        qdd: Array,
+        feet: list[int],
+        local: tuple[float, float] = (0.0, 0.0),
     ) -> tuple[Array, Array]: ...
     def bias_forces(self, q: Array, qd: Array) -> Array: ...
     def gravity_forces(self, q: Array) -> Array: ...
@@ -94,9 +99,15 @@ class Problem:
     def support_target(self) -> float: ...
     def reach(self) -> Array: ...
     def analyze(
-        self, design: list[float], window: list[int], spec: dict[str, Any] | None = None, slow: bool = False
+        self,
+        design: list[float],
+        window: list[int],
+        spec: dict[str, Any] | None = None,
+        slow: bool = False,
     ) -> dict[str, Any]: ...
-    def evaluate(self, designs: Array, window: list[int], spec: dict[str, Any] | None = None) -> Array: ...
+    def evaluate(
+        self, designs: Array, window: list[int], spec: dict[str, Any] | None = None
+    ) -> Array: ...
     def optimize(
         self,
         strategy: str,
