@@ -63,11 +63,19 @@ impl Weights {
     }
 
     fn validate(&self) -> Result<()> {
-        let all = [self.fx, self.tm_stance, self.knee, self.tm_left, self.tm_right];
-        if all.iter().any(|w| !(w.is_finite() && *w >= 0.0)) {
-            return Err(Error::Config(format!(
-                "weights must be finite and ≥ 0, got {self:?}"
-            )));
+        let named = [
+            ("fx", self.fx),
+            ("tm_stance", self.tm_stance),
+            ("knee", self.knee),
+            ("tm_left", self.tm_left),
+            ("tm_right", self.tm_right),
+        ];
+        for (name, w) in named {
+            if !(w.is_finite() && w >= 0.0) {
+                return Err(Error::Config(format!(
+                    "weight {name} = {w} must be finite and ≥ 0"
+                )));
+            }
         }
         Ok(())
     }

@@ -10,7 +10,7 @@ pub enum Error {
     #[error("model: {0}")]
     Model(String),
     /// Gait arrays that cannot be used (shape, NaN, phase labels, ...).
-    #[error("gait data: {0}")]
+    #[error("{0}")]
     Gait(String),
     /// A parameter, bound or setting outside its valid range.
     #[error("{0}")]
@@ -37,5 +37,21 @@ pub fn ensure_finite(what: &str, values: &[f64]) -> Result<()> {
             "{what}: value {} at index {i} is not finite",
             values[i]
         ))),
+    }
+}
+
+/// A float as Python prints it (`nan`, `inf`, `-inf`, else Rust's shortest form), so
+/// messages read the same from either side of the bindings.
+pub fn py_float(v: f64) -> String {
+    if v.is_nan() {
+        "nan".into()
+    } else if v.is_infinite() {
+        if v > 0.0 {
+            "inf".into()
+        } else {
+            "-inf".into()
+        }
+    } else {
+        format!("{v:?}")
     }
 }

@@ -21,6 +21,8 @@ use crate::error::{Error, Result};
 
 /// The largest design dimension the swarm handles (the extended design has 7).
 pub const MAX_DIM: usize = 16;
+/// The largest swarm accepted (its buffers are allocated up front).
+pub const MAX_PARTICLES: usize = 10_000_000;
 
 /// PSO settings (defaults: MODEL.md §10).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -201,6 +203,7 @@ impl Swarm {
         settings.validate()?;
         let dim = bounds.dim();
         let n = settings.particles;
+        reserve_swarm(n, dim)?;
         let mut rng = ChaCha8Rng::seed_from_u64(settings.seed);
         let x: Vec<f64> = (0..n * dim).map(|_| rng.random::<f64>()).collect();
         let v0 = settings.initial_velocity;
@@ -310,6 +313,20 @@ impl Swarm {
     pub fn history_entry(&self) -> HistoryEntry {
         let (best, x) = self.best();
         HistoryEntry { best, x }
+    }
+}
+
+/// Checks that a swarm of `n` particles in `dim` dimensions can be allocated (six
+/// buffers of `n × dim` values), so an absurd size is an error, not an abort.
+fn reserve_swarm(n: usize, dim: usize) -> Result<()> {
+    let values = n.checked_mul(dim).and_then(|v| v.checked_mul(6));
+    let ok = values.is_some_and(|v| Vec::<f64>::new().try_reserve_exact(v).is_ok());
+    if ok {
+        Ok(())
+    } else {
+        Err(Error::Config(format!(
+            "a swarm of {n} particles in {dim} dimensions does not fit in memory"
+        )))
     }
 }
 

@@ -162,8 +162,13 @@ fn per_sample(
     }
     let start = Instant::now();
     let mut swarm = Swarm::new(bounds, settings)?;
-    let total = samples.len() * iterations_per_sample;
-    let mut history = Vec::with_capacity(total + samples.len());
+    let total = samples.len().checked_mul(iterations_per_sample).ok_or_else(|| {
+        Error::Config(format!(
+            "{} samples × {iterations_per_sample} iterations per sample overflows",
+            samples.len()
+        ))
+    })?;
+    let mut history = Vec::new();
     let mut optima = Vec::with_capacity(samples.len());
     let mut done = 0;
     for k in 0..samples.len() {

@@ -129,7 +129,7 @@ fn one_state(
 ) -> PyResult<Vec<f64>> {
     expect_shape(py, a, name, &[Some(model.dof())])?;
     let v = flat(py, a, name)?.to_vec();
-    robowalk_core::error::ensure_finite(name, &v).map_err(|e| crate::convert::to_py_err(py, e))?;
+    batch::check_rows(model, name, &v).map_err(|e| crate::convert::to_py_err(py, e))?;
     Ok(v)
 }
 
@@ -338,7 +338,7 @@ impl Model {
         let m = &self.inner;
         expect_shape(py, &q, "q", &[None, Some(m.dof())])?;
         let qs = flat(py, &q, "q")?;
-        robowalk_core::error::ensure_finite("q", qs).map_err(|e| crate::convert::to_py_err(py, e))?;
+        batch::check_rows(m, "q", qs).map_err(|e| crate::convert::to_py_err(py, e))?;
         let n = q.shape()[0];
         let out = run_detached(py, || Ok(batch::mass_matrices(m, qs, n)))?;
         array(py, out, &[n, m.dof(), m.dof()])
@@ -386,7 +386,7 @@ impl Model {
         let m = &self.inner;
         expect_shape(py, &q, "q", &[None, Some(m.dof())])?;
         let qs = flat(py, &q, "q")?;
-        robowalk_core::error::ensure_finite("q", qs).map_err(|e| crate::convert::to_py_err(py, e))?;
+        batch::check_rows(m, "q", qs).map_err(|e| crate::convert::to_py_err(py, e))?;
         let n = q.shape()[0];
         let out = run_detached(py, || Ok(batch::body_poses(m, qs, n)))?;
         array(py, out, &[n, m.body_count(), 3])

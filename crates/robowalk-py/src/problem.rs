@@ -426,6 +426,15 @@ impl Problem {
         expect_shape(py, &designs, "designs", &[None, None])?;
         let flat_designs = flat(py, &designs, "designs")?;
         let dim = designs.shape()[1];
+        if dim != 4 && dim != 7 {
+            return Err(package_error(
+                py,
+                "ConfigError",
+                format!(
+                    "designs has {dim} columns; expected 4 (L, r, R, theta_opt) or 7 (+ O dx, O dy, E dx)"
+                ),
+            ));
+        }
         let spec = parse_spec(py, spec)?;
         let parsed = flat_designs
             .chunks_exact(dim.max(1))

@@ -47,16 +47,7 @@ impl<'a> States<'a> {
             }
         }
         for (name, a) in [("q", q), ("qd", qd), ("qdd", qdd)] {
-            if let Some(i) = a.iter().position(|v| !v.is_finite()) {
-                return Err(Error::Gait(format!(
-                    "{name}[{}, {}] = {} is not finite (sample {}, coordinate '{}')",
-                    i / dof,
-                    i % dof,
-                    a[i],
-                    i / dof,
-                    model.coordinates[i % dof]
-                )));
-            }
+            check_rows(model, name, a)?;
         }
         Ok(States { q, qd, qdd, n })
     }
@@ -66,6 +57,23 @@ impl<'a> States<'a> {
     pub fn sample(&self, k: usize, dof: usize) -> [&'a [f64]; 3] {
         let r = k * dof..(k + 1) * dof;
         [&self.q[r.clone()], &self.qd[r.clone()], &self.qdd[r]]
+    }
+}
+
+/// Checks that `values` (rows of `dof` coordinates) are finite, naming the first bad
+/// entry by sample and coordinate.
+pub fn check_rows(model: &HumanModel, name: &str, values: &[f64]) -> Result<()> {
+    let dof = model.dof().max(1);
+    match values.iter().position(|v| !v.is_finite()) {
+        None => Ok(()),
+        Some(i) => Err(Error::Gait(format!(
+            "{name}[{}, {}] = {} is not finite (sample {}, coordinate '{}')",
+            i / dof,
+            i % dof,
+            crate::error::py_float(values[i]),
+            i / dof,
+            model.coordinates[i % dof]
+        ))),
     }
 }
 

@@ -376,6 +376,18 @@ fn validate_spec(spec: &ModelSpec) -> Result<()> {
                 b.name, b.izz
             ));
         }
+        if b.mass == 0.0 && b.izz != 0.0 {
+            return err(format!(
+                "body '{}': a massless body cannot have Izz = {} kg·m²",
+                b.name, b.izz
+            ));
+        }
+    }
+    let weight = spec.bodies.iter().map(|b| b.mass).sum::<f64>() * spec.gravity[0].hypot(spec.gravity[1]);
+    if !weight.is_finite() {
+        return err(format!(
+            "the total weight {weight} N is not finite (masses in kg?)"
+        ));
     }
     let mut seen_coordinate = vec![false; spec.coordinates.len()];
     let mut placed = vec![false; spec.bodies.len()];

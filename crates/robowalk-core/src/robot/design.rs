@@ -112,17 +112,19 @@ impl Design {
 
     /// Checks the lengths are positive and everything is finite.
     pub fn validate(&self) -> Result<()> {
-        let all = [
-            self.l,
-            self.r,
-            self.big_r,
-            self.theta_opt,
-            self.o_offset.x,
-            self.o_offset.y,
-            self.e_offset,
+        let named = [
+            ("L (m)", self.l),
+            ("r (m)", self.r),
+            ("R (m)", self.big_r),
+            ("theta_opt (rad)", self.theta_opt),
+            ("O dx (m)", self.o_offset.x),
+            ("O dy (m)", self.o_offset.y),
+            ("E dx (m)", self.e_offset),
         ];
-        if all.iter().any(|v| !v.is_finite()) {
-            return Err(Error::Config(format!("design has a non-finite value: {self:?}")));
+        for (name, v) in named {
+            if !v.is_finite() {
+                return Err(Error::Config(format!("design {name} = {v} must be finite")));
+            }
         }
         for (name, v) in [("L", self.l), ("r", self.r), ("R", self.big_r)] {
             if v <= 0.0 {
