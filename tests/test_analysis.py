@@ -173,3 +173,25 @@ def test_design_unreachable_everywhere_raises_naming_the_first_sample(aug):
 def test_lengths_match_the_papers_tables():
     assert pytest.approx(0.254, abs=5e-4) == rw.Design(L=0.44, r=0.46, R=0.30, theta_opt_deg=34).LL1
     assert pytest.approx(0.263, abs=5e-4) == rw.Design(L=0.30, r=0.71, R=0.32, theta_opt_deg=20).LL2
+
+
+def test_centre_of_pressure_from_dynamics_is_close_to_the_measured_one(model, gait):
+    # The solved SSP contact absorbs OpenSim's pelvis residuals, so its CoP differs from
+    # the force plate's by centimetres, not more (measured: RMS 2.0 cm, max 3.7 cm).
+    a = rw.analyze(model, gait, y_floor=-0.0075)
+    left = next(load for load in gait.loads if load.body == "calcn_l")
+    measured = np.asarray(left.point)[a.window, 0]
+    diff = a.center_of_pressure_without[:, 0] - measured
+    assert np.sqrt(np.mean(diff**2)) < 0.03
+    assert np.all(np.isnan(a.center_of_pressure_without[:, 1]))  # the right foot is in the air
+
+
+def test_centre_of_pressure_carries_no_moment(model, gait, intuitive):
+    # At the CoP on the floor line the ground's wrench is a pure force:
+    # mz + (ankle − cop) × f = 0, with the moment mz reported about the ankle centre.
+    fx, fy, mz = intuitive.contact_wrench[:, 0].T
+    ankle = model.body_poses(gait.q[intuitive.window])[model.sides.feet[0]][:, :2]
+    cop = np.column_stack((intuitive.center_of_pressure[:, 0], np.zeros(fx.size)))
+    r = ankle - cop
+    moment = mz + r[:, 0] * fy - r[:, 1] * fx
+    np.testing.assert_allclose(moment, 0.0, atol=1e-9 * np.abs(mz).max())

@@ -124,10 +124,6 @@ while True:
 def _check_output_folder(out: Path) -> None:
     names = sorted(p.name for p in out.iterdir())
     leftovers = [n for n in names if n.startswith(".") or n.endswith((".tmp", ".old"))]
-    # A Ctrl-C while atomic_directory deletes the replaced folder leaves that (hidden,
-    # complete or half-deleted) '.<name>.*.old' folder behind: a known bug of
-    # io/atomic.py, pinned by test_ctrl_c_while_removing_the_old_folder_leaves_nothing.
-    leftovers = [n for n in leftovers if not (n.startswith(".analysis.") and n.endswith(".old"))]
     assert not leftovers, f"temporary files left behind: {leftovers}"
     if (out / "analysis").exists():
         folder = out / "analysis"
@@ -202,11 +198,6 @@ def test_failing_rename_keeps_the_previous_folder(analysis, tmp_path: Path, monk
     assert sorted(p.name for p in tmp_path.iterdir()) == ["results"]
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="io/atomic.py _swap_into_place: a KeyboardInterrupt inside shutil.rmtree(old) "
-    "leaves the hidden '.<name>.*.old' folder behind (reported; remove this marker once fixed)",
-)
 def test_ctrl_c_while_removing_the_old_folder_leaves_nothing(
     analysis, tmp_path: Path, monkeypatch
 ) -> None:

@@ -302,3 +302,22 @@ def test_generic_model_reads_the_same_ideal_knee_as_its_ideal_file(generic):
     assert np.allclose(generic._core.joint_placements, ideal._core.joint_placements, atol=1e-15)
     knee = generic._core.joint_placements[generic._core.joint_names.index("knee_r")]
     assert knee[1:3] == pytest.approx((-0.0045, -0.3958), abs=5e-5)  # MODEL.md §1
+
+
+def test_joint_reactions_in_child_axes_are_the_ground_ones_rotated(subject01, walk_gait):
+    g = walk_gait
+    ground = subject01.joint_reactions(g.q, g.qd, g.qdd, g.loads)
+    child = subject01.joint_reactions(g.q, g.qd, g.qdd, g.loads, frame="child")
+    poses = subject01.body_poses(g.q)
+    for joint, body in (("knee_r", "tibia_r"), ("hip_l", "femur_l"), ("ankle_r", "talus_r")):
+        c, s = np.cos(poses[body][:, 2]), np.sin(poses[body][:, 2])
+        back = np.column_stack(
+            (
+                c * child[joint][:, 0] - s * child[joint][:, 1],
+                s * child[joint][:, 0] + c * child[joint][:, 1],
+            )
+        )
+        np.testing.assert_allclose(back, ground[joint], atol=1e-9)
+        np.testing.assert_allclose(
+            np.linalg.norm(child[joint], axis=1), np.linalg.norm(ground[joint], axis=1), rtol=1e-12
+        )

@@ -24,7 +24,7 @@ from numpy.typing import ArrayLike
 
 from robowalk.augmented import AugmentedModel, cost_spec
 from robowalk.design import Attachment, Design, Device
-from robowalk.errors import ConfigError, real_array
+from robowalk.errors import ConfigError, real_array, real_number
 from robowalk.gait import Gait
 from robowalk.io.atomic import atomic_directory
 from robowalk.io.storage import write_storage
@@ -54,6 +54,8 @@ UNITS: dict[str, str] = {
     "joint_torques_without": "N·m",
     "contact_wrench": "N, N, N·m",
     "contact_wrench_without": "N, N, N·m",
+    "center_of_pressure": "m",
+    "center_of_pressure_without": "m",
 }
 
 
@@ -76,6 +78,8 @@ class Analysis:
         joint_torques, joint_torques_without ``(n, 7)``, columns ``joint_torque_names``.
         contact_wrench, contact_wrench_without ``(n, 2, 3)`` ground on each foot
             (fx, fy N; mz N·m about the ankle centre); zero off the ground.
+        center_of_pressure, center_of_pressure_without ``(n, 2)`` x of each foot's centre of
+            pressure on the floor line ``y = y_floor`` (m; NaN when the foot is unloaded).
         feasible ``(n,)``: the robot reaches, |θ₂| ≥ 15°, stance |Tm| ≥ 8 N·m (per sample).
         evaluation: cost, violation and sums of squares over the window (dict).
     """
@@ -102,6 +106,8 @@ class Analysis:
     joint_torque_names: tuple[str, ...]
     contact_wrench: np.ndarray
     contact_wrench_without: np.ndarray
+    center_of_pressure: np.ndarray
+    center_of_pressure_without: np.ndarray
     reachable: np.ndarray
     feasible: np.ndarray
     evaluation: dict[str, float] = field(default_factory=dict)
@@ -221,6 +227,8 @@ class Analysis:
             "knee_torque_without": self.knee_torque_without,
             "knee_force": self.knee_force,
             "knee_force_without": self.knee_force_without,
+            "center_of_pressure": self.center_of_pressure,
+            "center_of_pressure_without": self.center_of_pressure_without,
         }
         for name, a in per_leg.items():
             for i, s in enumerate(legs):
@@ -264,23 +272,7 @@ class Analysis:
                 row = [str(int(k)), str(self.phase[i])] + [repr(float(cols[c][i])) for c in cols]
                 lines.append(",".join(row))
             (tmp / "analysis.csv").write_text("\n".join(lines) + "\n")
-            # OpenSim storage holds finite numbers only: the .sto keeps the samples where
-            # the robot reaches (every sample in the .csv, NaN where it does not).
-            rows = np.all(np.isfinite(values), axis=1)
-            if rows.any():
-                omitted = int(rows.size - rows.sum())
-                write_storage(
-                    tmp / "analysis.sto",
-                    self.time[rows],
-                    names,
-                    values[rows],
-                    name="robowalk analysis",
-                    comments=(
-                        [f"{omitted} of {rows.size} samples omitted (robot cannot reach: NaN)"]
-                        if omitted
-                        else []
-                    ),
-                )
+            _write_sto(tmp / "analysis.sto", self.time, names, values, self.reachable)
             (tmp / "summary.json").write_text(
                 json.dumps(_jsonable(self.summary()), indent=2) + "\n"
             )
@@ -291,6 +283,28 @@ class Analysis:
             f"Analysis({self.design}; {self.time.size} samples, peak |Tm| "
             f"{self.peak_motor_torque:.1f} N·m, RMS Fx {self.rms_horizontal_force:.1f} N)"
         )
+
+
+def _write_sto(
+    path: Path, time: np.ndarray, names: list[str], values: np.ndarray, reachable: np.ndarray
+) -> None:
+    """OpenSim storage holds finite numbers only: the .sto keeps the samples where the
+    robot reaches and the columns finite there (a swing foot's centre of pressure is NaN);
+    a header comment lists what was left out. Nothing is written if nothing remains."""
+    rows = reachable & np.any(np.isfinite(values), axis=1)
+    keep = np.all(np.isfinite(values[rows]), axis=0) if rows.any() else np.zeros(len(names), bool)
+    if not (rows.any() and keep.any()):
+        return
+    comments = []
+    if not rows.all():
+        comments.append(f"{int((~rows).sum())} of {rows.size} samples omitted (robot cannot reach)")
+    dropped = [n for n, k in zip(names, keep, strict=True) if not k]
+    if dropped:
+        comments.append("columns with NaN omitted (see analysis.csv): " + " ".join(dropped))
+    kept = [n for n, k in zip(names, keep, strict=True) if k]
+    write_storage(
+        path, time[rows], kept, values[rows][:, keep], name="robowalk analysis", comments=comments
+    )
 
 
 def _nanmean(a: np.ndarray, axis: int) -> np.ndarray:
@@ -323,6 +337,7 @@ def analyze(
     constraints: Mapping[str, Any] | None = None,
     slow: bool = False,
     require_reachable: bool = True,
+    y_floor: float = 0.0,
 ) -> Analysis:
     """Simulates the user and the device together over a window.
 
@@ -335,6 +350,8 @@ def analyze(
         objective, weights, constraints: how ``evaluation`` scores the design.
         slow: compute the user's response by a full RNEA per sample (the slow path)
             instead of the precomputed linear map; both agree to round-off.
+        y_floor: height of the floor line for the centres of pressure (m; the bundled
+            GRF's points lie at −0.0075 m).
 
     Raises:
         InfeasibleDesignError: the robot reaches the user's feet at none of the window's
@@ -361,7 +378,7 @@ def analyze(
     raw = aug._core.analyze(design.to_vector().tolist(), idx.tolist(), spec, bool(slow))
     if require_reachable and len(idx) and not np.any(raw["reachable"]):
         raise aug.unreachable_error(design, idx)
-    return _from_core(aug, design, idx, raw)
+    return _from_core(aug, design, idx, raw, real_number(y_floor, "y_floor", unit="m"))
 
 
 def _augmented(
@@ -379,7 +396,7 @@ def _augmented(
 
 
 def _from_core(
-    aug: AugmentedModel, design: Design, idx: np.ndarray, raw: dict[str, Any]
+    aug: AugmentedModel, design: Design, idx: np.ndarray, raw: dict[str, Any], y_floor: float
 ) -> Analysis:
     legs = (raw["left"], raw["right"])
     stack = lambda key: np.column_stack([leg[key] for leg in legs])  # noqa: E731
@@ -400,6 +417,8 @@ def _from_core(
     theta2 = stack("theta2")
     phase = aug.gait.phase[idx]
     feasible = _feasible_samples(np.asarray(raw["reachable"]), motor, theta2, phase)
+    poses = aug.model.body_poses(aug.gait.q[idx])
+    ankles = np.stack([poses[f][:, :2] for f in aug.model.sides.feet], axis=1)
     return Analysis(
         design=design,
         p=aug.p,
@@ -423,10 +442,21 @@ def _from_core(
         joint_torque_names=tuple(actuated),
         contact_wrench=with_c,
         contact_wrench_without=wo_c,
+        center_of_pressure=_center_of_pressure(with_c, ankles, y_floor),
+        center_of_pressure_without=_center_of_pressure(wo_c, ankles, y_floor),
         reachable=np.asarray(raw["reachable"], dtype=bool),
         feasible=feasible,
         evaluation=dict(raw["evaluation"]),
     )
+
+
+def _center_of_pressure(wrench: np.ndarray, ankle: np.ndarray, y_floor: float) -> np.ndarray:
+    """x of the point of the floor line about which each foot's contact wrench has no
+    moment (MODEL.md §3.5): ``x = a_x + (m_z − (a_y − y_floor) f_x) / f_y``."""
+    fx, fy, mz = wrench[..., 0], wrench[..., 1], wrench[..., 2]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        x = ankle[..., 0] + (mz - (ankle[..., 1] - y_floor) * fx) / fy
+    return np.where(np.abs(fy) > 1e-6, x, np.nan)
 
 
 def _feasible_samples(

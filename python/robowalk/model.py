@@ -104,12 +104,12 @@ class HumanModel:
     def name(self) -> str:
         return self._spec.name
 
-    @property
+    @cached_property
     def coordinate_names(self) -> tuple[str, ...]:
         """Generalized coordinates in ``q`` order (OpenSim's CoordinateSet order)."""
         return tuple(self._core.coordinate_names)
 
-    @property
+    @cached_property
     def dof(self) -> int:
         return int(self._core.dof)
 
@@ -207,15 +207,27 @@ class HumanModel:
         qd: ArrayLike,
         qdd: ArrayLike,
         loads: Sequence[PointLoad] | np.ndarray | None = None,
+        frame: str = "ground",
     ) -> dict[str, np.ndarray]:
-        """Each joint's reaction force (parent on child, ground axes, N) by RNEA.
+        """Each joint's reaction force (parent on child, N) by RNEA (MODEL.md §3.1).
+
+        Args:
+            frame: ``"ground"`` (ground axes) or ``"child"`` (the child body's axes).
 
         Returns:
             ``{joint name: (n, 2) or (2,)}`` for every joint (the knee's is the paper's
             bone-on-bone force); the planar base's entry is the base residual force.
         """
+        if frame not in ("ground", "child"):
+            raise ConfigError(f"frame {frame!r}: expected 'ground' or 'child'")
         states, single = self._states(q, qd, qdd)
         _, rx = self._core.inverse_dynamics(*states, self._wrenches(loads, len(states[0])), True)
+        if frame == "child":
+            angle = self._core.body_poses(states[0])[:, :, 2]
+            c, s = np.cos(angle), np.sin(angle)
+            rx = np.stack(
+                (c * rx[..., 0] + s * rx[..., 1], -s * rx[..., 0] + c * rx[..., 1]), axis=-1
+            )
         names = self._core.joint_names
         return {
             name: (rx[0, i] if single else rx[:, i])
@@ -338,7 +350,7 @@ class HumanModel:
             raise ConfigError(
                 f"{name} has shape {a.shape}; expected ({self.dof},) or (n, {self.dof})"
             )
-        _check_finite(a, name, self.coordinate_names)
+        # Finiteness is checked by the core, which names the sample and coordinate.
         return np.ascontiguousarray(a), single
 
     def _state(self, q: ArrayLike, name: str) -> np.ndarray:
@@ -346,7 +358,6 @@ class HumanModel:
         a = real_array(q, name, finite=False)
         if a.shape != (self.dof,):
             raise ConfigError(f"{name} has shape {a.shape}; expected ({self.dof},)")
-        _check_finite(a[None, :], name, self.coordinate_names)
         return np.ascontiguousarray(a)
 
     def _states(

@@ -64,8 +64,10 @@ class OptimizeResult:
         x: the best design. fun: its cost on the strategy's window cost (J₂ or J₃).
         violation: its constraint violation (0 = feasible); success: feasible.
         terms: RMS of each cost term over the window (N, N·m).
-        history: per iteration, ``cost``, ``violation`` and the best design vector
-            ``x`` (``(k, d)``, θopt in degrees) (paper Figures 14, 16, 18).
+        history: per iteration, ``cost``, ``violation``, the sums of squares of each term,
+            and the best design vector ``x`` (``(k, d)``, θopt in degrees) (paper Figures
+            14, 16, 18); strategy 1 adds ``sample``, the gait sample of each iteration.
+        bounds: the search box used, by variable (θopt in degrees).
         nfev, nit, wall_time (s), message, strategy, seed.
         analysis: the best design's per-sample series over the window.
         per_sample: strategy 1's extra outputs.
@@ -86,6 +88,7 @@ class OptimizeResult:
     analysis: Analysis
     per_sample: PerSampleResult | None = None
     variables: tuple[str, ...] = field(default=())
+    bounds: dict[str, tuple[float, float]] = field(default_factory=dict)
 
     def __repr__(self) -> str:
         return (
@@ -195,7 +198,7 @@ def optimize(
             reason=e.reason,
         ) from None
     ev = raw["evaluation"]
-    history = _history(raw)
+    history = _history(raw, idx, iterations_per_sample)
     return OptimizeResult(
         x=best,
         fun=float(ev["cost"]),
@@ -212,6 +215,7 @@ def optimize(
         analysis=analysis,
         per_sample=_per_sample(raw.get("per_sample")),
         variables=tuple(names),
+        bounds=_bounds_in_user_units(names, lower, upper),
     )
 
 
@@ -219,6 +223,18 @@ def optimize(
 MAX_PARTICLES = 1_000_000
 #: Largest number of PSO iterations accepted (in total for strategy 1).
 MAX_ITERATIONS = 100_000_000
+
+
+def _bounds_in_user_units(
+    names: list[str], lower: list[float], upper: list[float]
+) -> dict[str, tuple[float, float]]:
+    """The search box by variable, θopt in degrees (as the user gives it)."""
+    out = {}
+    for name, lo, hi in zip(names, lower, upper, strict=True):
+        if name == "theta_opt_deg":
+            lo, hi = math.degrees(lo), math.degrees(hi)
+        out[name] = (lo, hi)
+    return out
 
 
 def _check_count(name: str, value: int, maximum: int) -> None:
@@ -307,12 +323,18 @@ def _pso_settings(
     return settings
 
 
-def _history(raw: dict[str, Any]) -> dict[str, np.ndarray]:
+def _history(
+    raw: dict[str, Any], window: np.ndarray, iterations_per_sample: int
+) -> dict[str, np.ndarray]:
+    """Per iteration: cost terms, the best design (θopt in degrees) and, for strategy 1,
+    the gait sample the iteration worked on."""
     rows = raw["history"]
     out = {name: rows[:, i] for i, name in enumerate(_HISTORY_FIELDS)}
     x = np.array(raw["history_x"], copy=True)
     x[:, 3] = np.degrees(x[:, 3])
     out["x"] = x
+    if raw.get("per_sample") is not None:
+        out["sample"] = window[np.arange(rows.shape[0]) // iterations_per_sample]
     return out
 
 
@@ -378,9 +400,9 @@ class _ProgressReporter:
         self, iteration: int, total: int, cost: float, violation: float, nfev: int
     ) -> bool:
         if self._bar is not None:
-            self._bar.n = iteration
+            # tqdm redraws at most every `mininterval`: no output flood when redirected.
             self._bar.set_postfix(cost=f"{cost:.4g}", violation=f"{violation:.3g}", refresh=False)
-            self._bar.refresh()
+            self._bar.update(iteration - self._bar.n)
         if self._callback is not None:
             answer = self._callback(iteration, total, cost, violation, nfev)
             return answer is None or bool(answer)

@@ -103,7 +103,7 @@ def _as_time(time: ArrayLike, name: str = "time") -> np.ndarray:
         raise GaitDataError(f"{name} must be a 1-D array of seconds, got shape {t.shape}")
     bad = np.flatnonzero(~np.isfinite(t))
     if bad.size:
-        raise GaitDataError(f"{name} is not finite at sample {int(bad[0])} ({t[bad[0]]!r})")
+        raise GaitDataError(f"{name} is not finite at sample {int(bad[0])} ({float(t[bad[0]])!r})")
     return t
 
 
@@ -113,8 +113,8 @@ def _check_increasing(t: np.ndarray, name: str = "time") -> None:
         if bad.size:
             i = int(bad[0]) + 1
             raise GaitDataError(
-                f"{name} must be strictly increasing, but sample {i} ({t[i]!r} s) does not "
-                f"come after sample {i - 1} ({t[i - 1]!r} s)"
+                f"{name} must be strictly increasing, but sample {i} ({float(t[i])!r} s) does not "
+                f"come after sample {i - 1} ({float(t[i - 1])!r} s)"
             )
 
 
@@ -131,7 +131,7 @@ def _as_values(values: ArrayLike, n: int, name: str = "values") -> tuple[np.ndar
     bad = np.argwhere(~np.isfinite(y))
     if bad.size:
         i, j = (int(v) for v in bad[0])
-        raise GaitDataError(f"{name} is not finite at sample {i}, column {j} ({y[i, j]!r})")
+        raise GaitDataError(f"{name} is not finite at sample {i}, column {j} ({float(y[i, j])!r})")
     return y, was_1d
 
 

@@ -4,6 +4,7 @@ Files are written to a temporary name in the same directory and renamed over the
 (``os.replace`` is atomic on POSIX and Windows). A results folder is assembled in a
 temporary sibling folder and renamed into place when everything in it was written; an
 error or Ctrl-C removes the temporary folder and leaves any previous results untouched.
+Every clean-up finishes even if a second exception (another Ctrl-C) arrives during it.
 """
 
 from __future__ import annotations
@@ -21,18 +22,19 @@ __all__ = ["atomic_directory", "atomic_write_bytes", "atomic_write_text"]
 def atomic_write_bytes(path: str | os.PathLike[str], data: bytes) -> None:
     """Writes ``data`` to ``path`` atomically (temporary file + rename)."""
     target = Path(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent or ".")
+    tmp: str | None = None
     try:
+        fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
         with os.fdopen(fd, "wb") as f:
             f.write(data)
             f.flush()
             os.fsync(f.fileno())
         os.chmod(tmp, 0o666 & ~_umask())
         os.replace(tmp, target)
-    except BaseException:
-        with contextlib.suppress(OSError):
-            os.unlink(tmp)
-        raise
+        tmp = None
+    finally:
+        if tmp is not None:
+            _remove(Path(tmp))
 
 
 def atomic_write_text(path: str | os.PathLike[str], text: str) -> None:
@@ -49,29 +51,47 @@ def atomic_directory(path: str | os.PathLike[str]) -> Iterator[Path]:
     """
     target = Path(path).absolute()
     target.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent))
+    tmp: Path | None = None
     try:
+        tmp = Path(tempfile.mkdtemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent))
         yield tmp
         os.chmod(tmp, 0o777 & ~_umask())
         _swap_into_place(tmp, target)
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
-        raise
+        tmp = None
+    finally:
+        if tmp is not None:
+            _remove(tmp)
 
 
 def _swap_into_place(tmp: Path, target: Path) -> None:
     if not target.exists():
         os.replace(tmp, target)
         return
-    old = Path(tempfile.mkdtemp(prefix=f".{target.name}.", suffix=".old", dir=target.parent))
-    os.rmdir(old)
+    old = target.with_name(f".{target.name}.{os.getpid()}.{id(tmp):x}.old")
     os.replace(target, old)
     try:
         os.replace(tmp, target)
     except BaseException:
         os.replace(old, target)
         raise
-    shutil.rmtree(old, ignore_errors=True)
+    _remove(old)
+
+
+def _remove(path: Path) -> None:
+    """Deletes a file or folder; if interrupted, finishes the deletion, then re-raises."""
+    try:
+        _delete(path)
+    except BaseException:
+        _delete(path)
+        raise
+
+
+def _delete(path: Path) -> None:
+    if path.is_dir() and not path.is_symlink():
+        shutil.rmtree(path, ignore_errors=True)
+    else:
+        with contextlib.suppress(FileNotFoundError):
+            path.unlink()
 
 
 def _umask() -> int:
