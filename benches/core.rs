@@ -19,6 +19,7 @@ use robowalk_core::augmented::{
     device_sample, slow_response, Attachment, AugmentedSettings, DeviceSample, Phase, Precompute,
 };
 use robowalk_core::cost::{evaluate, CostSpec, Objective};
+use robowalk_core::cost_batch::evaluate_many;
 use robowalk_core::human::batch::{inverse_dynamics, States};
 use robowalk_core::human::crba::mass_matrix;
 use robowalk_core::human::newton_euler::newton_euler;
@@ -26,6 +27,7 @@ use robowalk_core::human::rnea::rnea;
 use robowalk_core::human::{BodySpec, Data, FrameSpec, HumanModel, JointSpec, JointSpecKind, ModelSpec};
 use robowalk_core::pso::{Bounds, PsoSettings, Swarm};
 use robowalk_core::robot::{Design, LegGeometry};
+use robowalk_core::simd::LANES;
 use robowalk_core::spatial::Vec2;
 use robowalk_core::strategy::{objective, run, window_samples, Strategy};
 
@@ -288,6 +290,26 @@ fn cost(c: &mut Criterion, s: &Setting) {
         b.iter(|| j3_slow(s, &states, &mut data, black_box(&s.design)))
     });
     g.finish();
+
+    // The PSO's path: eight designs at once (cost_batch, SIMD), all reaching every sample.
+    let designs: Vec<Design> = (0..LANES)
+        .map(|i| Design {
+            l: s.design.l + 0.005 * i as f64,
+            ..s.design
+        })
+        .collect();
+    let mut out = vec![evaluate(&s.pre, &samples, &s.design, &j3); LANES];
+    let mut g = c.benchmark_group("cost");
+    g.warm_up_time(Duration::from_millis(500))
+        .measurement_time(Duration::from_secs(2))
+        .throughput(Throughput::Elements((LANES * samples.len()) as u64));
+    g.bench_function("j3_batch8", |b| {
+        b.iter(|| evaluate_many(&s.pre, &samples, black_box(&designs), &j3, &mut out))
+    });
+    g.bench_function("j2_batch8", |b| {
+        b.iter(|| evaluate_many(&s.pre, &samples, black_box(&designs), &j2, &mut out))
+    });
+    g.finish();
 }
 
 fn pso(c: &mut Criterion, s: &Setting) {
@@ -466,6 +488,15 @@ fn summary(s: &Setting, since: SystemTime) {
             ));
         }
     }
+    for (id, what) in [("cost/j3_batch8", "J3 batch"), ("cost/j2_batch8", "J2 batch")] {
+        if let Some(t) = get(id) {
+            line(format!(
+                "{what:<8} {:>10.1} ns per particle-sample (8 designs at once, {:.3} µs)",
+                t / (LANES as f64 * n),
+                t / 1e3
+            ));
+        }
+    }
     if let (Some(fast), Some(slow)) = (get("cost/j3_fast"), get("cost/j3_slow")) {
         line(format!("J3 slow path / fast path: {:.0}×", slow / fast));
     }
@@ -535,10 +566,10 @@ fn summary(s: &Setting, since: SystemTime) {
             t1 / t2
         ));
     }
-    if let Some(t) = get("cost/j3_fast") {
+    if let Some(t) = get("cost/j3_batch8") {
         line(format!(
-            "J3 fast path ≤ 30 ns per particle-sample on one thread: {}",
-            met(t / n <= 30.0)
+            "J3 fast path (as the PSO runs it, 8 designs at once) ≤ 30 ns per particle-sample on one thread: {}",
+            met(t / (LANES as f64 * n) <= 30.0)
         ));
     }
     if !lines.is_empty() {

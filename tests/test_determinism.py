@@ -192,7 +192,7 @@ def test_core_releases_the_gil(aug) -> None:
         try:
             # Big swarm: each PSO iteration is one long core call between the brief
             # GIL re-acquisitions for the progress check.
-            rw.optimize(aug, particles=20000, iterations=4, progress=False, window="all")
+            rw.optimize(aug, particles=20000, iterations=20, progress=False, window="all")
         finally:
             done.set()
 

@@ -232,6 +232,24 @@ impl CostSpec {
         self.constraints.validate()
     }
 
+    /// The evaluation from a window's accumulated terms and violation; any non-finite
+    /// result scores worst (`v = +∞`).
+    pub(crate) fn finish(&self, t: CostTerms, violation: f64, finite: bool) -> Evaluation {
+        let cost = self.cost_of(&t);
+        if !finite || !cost.is_finite() || violation.is_nan() {
+            return Evaluation {
+                cost: f64::INFINITY,
+                violation: f64::INFINITY,
+                terms: t,
+            };
+        }
+        Evaluation {
+            cost,
+            violation,
+            terms: t,
+        }
+    }
+
     fn cost_of(&self, t: &CostTerms) -> f64 {
         let w = &self.weights;
         match self.objective {
@@ -294,19 +312,7 @@ pub fn evaluate(pre: &Precompute, window: &[SampleContext], design: &Design, spe
         }
         finite &= fx.is_finite() && tm[LEFT].is_finite() && tm[RIGHT].is_finite();
     }
-    let cost = spec.cost_of(&t);
-    if !finite || !cost.is_finite() || violation.is_nan() {
-        return Evaluation {
-            cost: f64::INFINITY,
-            violation: f64::INFINITY,
-            terms: t,
-        };
-    }
-    Evaluation {
-        cost,
-        violation,
-        terms: t,
-    }
+    spec.finish(t, violation, finite)
 }
 
 #[cfg(test)]

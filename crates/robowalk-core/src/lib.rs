@@ -19,10 +19,12 @@
 pub mod analysis;
 pub mod augmented;
 pub mod cost;
+pub mod cost_batch;
 pub mod error;
 pub mod human;
 pub mod pso;
 pub mod robot;
+pub mod simd;
 pub mod spatial;
 pub mod strategy;
 

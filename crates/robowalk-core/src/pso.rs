@@ -5,10 +5,12 @@
 //! `x ← x + v`, a position leaving the box is clipped to it and that velocity component
 //! zeroed. Personal and global bests are updated with [`Evaluation::better_than`].
 //!
-//! **Deterministic**: every random number is drawn on the calling thread, in a fixed
-//! order, from one ChaCha8 stream seeded by the seed; only the evaluations run in
-//! parallel (rayon, one particle per task), and their results are reduced in particle
-//! order. The same seed gives the same result bit for bit on any number of threads.
+//! **Deterministic**: particle `i` draws its random numbers, in order, from its own
+//! ChaCha8 stream (stream `i` of the seed), so what it draws depends only on the seed,
+//! the particle and the iteration, never on which thread moves it. Moves, evaluations and
+//! personal bests run in parallel (rayon, [`LANES`] particles per task); the global best
+//! is reduced in particle order. The same seed gives the same result bit for bit on any
+//! number of threads.
 
 use std::time::Instant;
 
@@ -18,6 +20,26 @@ use rayon::prelude::*;
 
 use crate::cost::Evaluation;
 use crate::error::{Error, Result};
+use crate::simd::LANES;
+
+/// What the swarm minimizes: a score per design vector (design units), by Deb's rules.
+pub trait Objective: Sync {
+    fn evaluate(&self, x: &[f64]) -> Evaluation;
+
+    /// Scores consecutive design vectors (`rows`, `dim` values each) into `out`; an
+    /// objective that can score several designs at once (SIMD) overrides this.
+    fn evaluate_rows(&self, rows: &[f64], dim: usize, out: &mut [Evaluation]) {
+        for (x, slot) in rows.chunks_exact(dim).zip(out.iter_mut()) {
+            *slot = self.evaluate(x);
+        }
+    }
+}
+
+impl<F: Fn(&[f64]) -> Evaluation + Sync> Objective for F {
+    fn evaluate(&self, x: &[f64]) -> Evaluation {
+        self(x)
+    }
+}
 
 /// The largest design dimension the swarm handles (the extended design has 7).
 pub const MAX_DIM: usize = 16;
@@ -192,7 +214,8 @@ pub struct Swarm {
     gbest_x: Vec<f64>,
     gbest: Evaluation,
     evals: Vec<Evaluation>,
-    rng: ChaCha8Rng,
+    /// One generator per particle: stream `i` of the seed.
+    rngs: Vec<ChaCha8Rng>,
     pub evaluations: usize,
 }
 
@@ -204,12 +227,25 @@ impl Swarm {
         let dim = bounds.dim();
         let n = settings.particles;
         reserve_swarm(n, dim)?;
-        let mut rng = ChaCha8Rng::seed_from_u64(settings.seed);
-        let x: Vec<f64> = (0..n * dim).map(|_| rng.random::<f64>()).collect();
-        let v0 = settings.initial_velocity;
-        let v: Vec<f64> = (0..n * dim)
-            .map(|_| v0 * (2.0 * rng.random::<f64>() - 1.0))
+        let seed = ChaCha8Rng::seed_from_u64(settings.seed);
+        let mut rngs: Vec<ChaCha8Rng> = (0..n)
+            .map(|i| {
+                let mut r = seed.clone();
+                r.set_stream(i as u64);
+                r
+            })
             .collect();
+        let v0 = settings.initial_velocity;
+        let (mut x, mut v) = (vec![0.0; n * dim], vec![0.0; n * dim]);
+        for ((xi, vi), r) in x
+            .chunks_exact_mut(dim)
+            .zip(v.chunks_exact_mut(dim))
+            .zip(rngs.iter_mut())
+        {
+            xi.iter_mut().for_each(|xk| *xk = r.random::<f64>());
+            vi.iter_mut()
+                .for_each(|vk| *vk = v0 * (2.0 * r.random::<f64>() - 1.0));
+        }
         Ok(Swarm {
             bounds,
             settings,
@@ -221,34 +257,30 @@ impl Swarm {
             gbest_x: vec![0.5; dim],
             gbest: Evaluation::WORST,
             evals: vec![Evaluation::WORST; n],
-            rng,
+            rngs,
             evaluations: 0,
         })
     }
 
     /// Evaluates every particle's position in parallel and updates the bests.
-    pub fn evaluate<F>(&mut self, f: &F)
-    where
-        F: Fn(&[f64]) -> Evaluation + Sync,
-    {
-        evaluate_rows(&self.bounds, &self.x, self.dim, f, &mut self.evals);
+    pub fn evaluate<F: Objective + ?Sized>(&mut self, f: &F) {
+        let (dim, bounds, width) = (self.dim, &self.bounds, self.dim * LANES);
+        self.x
+            .par_chunks(width)
+            .zip(self.evals.par_chunks_mut(LANES))
+            .zip(self.pbest_x.par_chunks_mut(width))
+            .zip(self.pbest.par_chunks_mut(LANES))
+            .for_each(|(((x, evals), pbest_x), pbest)| {
+                evaluate_chunk(bounds, x, dim, f, evals);
+                update_personal_bests(x, dim, evals, pbest_x, pbest);
+            });
         self.evaluations += self.settings.particles;
-        for i in 0..self.settings.particles {
-            if self.evals[i].better_than(&self.pbest[i]) {
-                self.pbest[i] = self.evals[i];
-                let r = i * self.dim..(i + 1) * self.dim;
-                self.pbest_x[r.clone()].copy_from_slice(&self.x[r]);
-            }
-        }
         self.update_global_best();
     }
 
     /// Re-scores the personal bests with a new cost function (the per-sample strategy's
     /// step to the next sample) and takes the global best among them.
-    pub fn reevaluate_personal_bests<F>(&mut self, f: &F)
-    where
-        F: Fn(&[f64]) -> Evaluation + Sync,
-    {
+    pub fn reevaluate_personal_bests<F: Objective + ?Sized>(&mut self, f: &F) {
         evaluate_rows(&self.bounds, &self.pbest_x, self.dim, f, &mut self.pbest);
         self.evaluations += self.settings.particles;
         self.gbest = Evaluation::WORST;
@@ -265,29 +297,32 @@ impl Swarm {
         }
     }
 
-    /// Moves every particle once (the PSO update rule), then evaluates.
-    pub fn step<F>(&mut self, f: &F)
-    where
-        F: Fn(&[f64]) -> Evaluation + Sync,
-    {
-        let s = self.settings;
-        for i in 0..s.particles {
-            for d in 0..self.dim {
-                let k = i * self.dim + d;
-                let (r1, r2) = (self.rng.random::<f64>(), self.rng.random::<f64>());
-                let v = s.inertia * self.v[k]
-                    + s.cognitive * r1 * (self.pbest_x[k] - self.x[k])
-                    + s.social * r2 * (self.gbest_x[d] - self.x[k]);
-                let v = v.clamp(-s.velocity_clamp, s.velocity_clamp);
-                let x = self.x[k] + v;
-                (self.x[k], self.v[k]) = if (0.0..=1.0).contains(&x) {
-                    (x, v)
-                } else {
-                    (x.clamp(0.0, 1.0), 0.0)
-                };
-            }
-        }
-        self.evaluate(f);
+    /// Moves every particle once (the PSO update rule), evaluates it and updates its
+    /// personal best, all in parallel; then the global best.
+    pub fn step<F: Objective + ?Sized>(&mut self, f: &F) {
+        let (s, dim) = (self.settings, self.dim);
+        let (bounds, gbest_x) = (&self.bounds, &self.gbest_x);
+        let width = dim * LANES;
+        self.x
+            .par_chunks_mut(width)
+            .zip(self.v.par_chunks_mut(width))
+            .zip(self.pbest_x.par_chunks_mut(width))
+            .zip(self.pbest.par_chunks_mut(LANES))
+            .zip(self.evals.par_chunks_mut(LANES))
+            .zip(self.rngs.par_chunks_mut(LANES))
+            .for_each(|(((((x, v), pbest_x), pbest), evals), rngs)| {
+                let particles = x
+                    .chunks_exact_mut(dim)
+                    .zip(v.chunks_exact_mut(dim))
+                    .zip(pbest_x.chunks_exact(dim));
+                for (((xi, vi), pi), r) in particles.zip(rngs.iter_mut()) {
+                    move_particle(&s, xi, vi, pi, gbest_x, r);
+                }
+                evaluate_chunk(bounds, x, dim, f, evals);
+                update_personal_bests(x, dim, evals, pbest_x, pbest);
+            });
+        self.evaluations += s.particles;
+        self.update_global_best();
     }
 
     /// The global best: its score and its design (design units).
@@ -330,18 +365,71 @@ fn reserve_swarm(n: usize, dim: usize) -> Result<()> {
     }
 }
 
+/// The update rule for one particle (normalized coordinates).
+#[inline]
+fn move_particle(
+    s: &PsoSettings,
+    x: &mut [f64],
+    v: &mut [f64],
+    pbest: &[f64],
+    gbest: &[f64],
+    r: &mut ChaCha8Rng,
+) {
+    for d in 0..x.len() {
+        let (r1, r2) = (r.random::<f64>(), r.random::<f64>());
+        let vel = s.inertia * v[d] + s.cognitive * r1 * (pbest[d] - x[d]) + s.social * r2 * (gbest[d] - x[d]);
+        let vel = vel.clamp(-s.velocity_clamp, s.velocity_clamp);
+        let pos = x[d] + vel;
+        (x[d], v[d]) = if (0.0..=1.0).contains(&pos) {
+            (pos, vel)
+        } else {
+            (pos.clamp(0.0, 1.0), 0.0)
+        };
+    }
+}
+
+/// Scores up to [`LANES`] normalized rows at once.
+fn evaluate_chunk<F: Objective + ?Sized>(
+    bounds: &Bounds,
+    z: &[f64],
+    dim: usize,
+    f: &F,
+    out: &mut [Evaluation],
+) {
+    let mut x = [0.0; MAX_DIM * LANES];
+    for (zi, xi) in z.chunks_exact(dim).zip(x.chunks_exact_mut(dim)) {
+        bounds.denormalize(zi, xi);
+    }
+    f.evaluate_rows(&x[..z.len()], dim, out);
+}
+
+/// Deb's rules on each particle's new score against its personal best.
+fn update_personal_bests(
+    x: &[f64],
+    dim: usize,
+    evals: &[Evaluation],
+    pbest_x: &mut [f64],
+    pbest: &mut [Evaluation],
+) {
+    for (j, (e, best)) in evals.iter().zip(pbest.iter_mut()).enumerate() {
+        if e.better_than(best) {
+            *best = *e;
+            pbest_x[j * dim..(j + 1) * dim].copy_from_slice(&x[j * dim..(j + 1) * dim]);
+        }
+    }
+}
+
 /// Evaluates the normalized rows `z` (n × dim) in parallel into `out`.
-fn evaluate_rows<F>(bounds: &Bounds, z: &[f64], dim: usize, f: &F, out: &mut [Evaluation])
-where
-    F: Fn(&[f64]) -> Evaluation + Sync,
-{
-    z.par_chunks_exact(dim)
-        .zip(out.par_iter_mut())
-        .for_each(|(row, slot)| {
-            let mut x = [0.0; MAX_DIM];
-            bounds.denormalize(row, &mut x);
-            *slot = f(&x[..dim]);
-        });
+fn evaluate_rows<F: Objective + ?Sized>(
+    bounds: &Bounds,
+    z: &[f64],
+    dim: usize,
+    f: &F,
+    out: &mut [Evaluation],
+) {
+    z.par_chunks(dim * LANES)
+        .zip(out.par_chunks_mut(LANES))
+        .for_each(|(rows, slots)| evaluate_chunk(bounds, rows, dim, f, slots));
 }
 
 /// The result of [`minimize`].
@@ -360,15 +448,12 @@ pub struct PsoOutcome {
 
 /// Minimizes `f` over `bounds` (Deb's rules on its evaluations). `progress` is called
 /// after every iteration; returning `false` stops with [`Error::Interrupted`].
-pub fn minimize<F>(
+pub fn minimize<F: Objective + ?Sized>(
     f: &F,
     bounds: Bounds,
     settings: PsoSettings,
     progress: &mut dyn FnMut(&Progress) -> bool,
-) -> Result<PsoOutcome>
-where
-    F: Fn(&[f64]) -> Evaluation + Sync,
-{
+) -> Result<PsoOutcome> {
     let start = Instant::now();
     let mut swarm = Swarm::new(bounds, settings)?;
     swarm.evaluate(f);

@@ -12,9 +12,10 @@
 use std::time::Instant;
 
 use crate::augmented::{Precompute, SampleContext};
-use crate::cost::{evaluate, CostSpec, Evaluation, Objective};
+use crate::cost::{evaluate, CostSpec, Evaluation, Objective as CostObjective};
+use crate::cost_batch;
 use crate::error::{Error, Result};
-use crate::pso::{minimize, Bounds, HistoryEntry, Progress, PsoSettings, StopReason, Swarm};
+use crate::pso::{minimize, Bounds, HistoryEntry, Objective, Progress, PsoSettings, StopReason, Swarm};
 use crate::robot::Design;
 
 /// Which strategy to run.
@@ -30,10 +31,10 @@ pub enum Strategy {
 
 impl Strategy {
     /// The cost a strategy minimizes.
-    pub fn objective(self) -> Objective {
+    pub fn objective(self) -> CostObjective {
         match self {
-            Strategy::Hmil => Objective::HumanInTheLoop,
-            _ => Objective::ForceAndTorque,
+            Strategy::Hmil => CostObjective::HumanInTheLoop,
+            _ => CostObjective::ForceAndTorque,
         }
     }
 }
@@ -69,16 +70,38 @@ pub struct StrategyResult {
     pub per_sample: Option<PerSampleOutcome>,
 }
 
-/// Scores design vectors over `window` with `spec` (an invalid vector scores worst).
+/// Scores design vectors over a window with a cost spec (an invalid vector scores
+/// worst); batches of designs go through [`cost_batch`] (SIMD, bit-identical).
+pub struct DesignObjective<'a> {
+    pub pre: &'a Precompute,
+    pub window: &'a [SampleContext],
+    pub spec: &'a CostSpec,
+}
+
+impl Objective for DesignObjective<'_> {
+    fn evaluate(&self, x: &[f64]) -> Evaluation {
+        match Design::from_vector(x) {
+            Ok(d) => evaluate(self.pre, self.window, &d, self.spec),
+            Err(_) => Evaluation::WORST,
+        }
+    }
+
+    fn evaluate_rows(&self, rows: &[f64], dim: usize, out: &mut [Evaluation]) {
+        let designs: Result<Vec<Design>> = rows.chunks_exact(dim).map(Design::from_vector).collect();
+        match designs {
+            Ok(designs) => cost_batch::evaluate_many(self.pre, self.window, &designs, self.spec, out),
+            Err(_) => out.iter_mut().for_each(|o| *o = Evaluation::WORST),
+        }
+    }
+}
+
+/// The objective of `spec` over `window`.
 pub fn objective<'a>(
     pre: &'a Precompute,
     window: &'a [SampleContext],
     spec: &'a CostSpec,
-) -> impl Fn(&[f64]) -> Evaluation + Sync + 'a {
-    move |x: &[f64]| match Design::from_vector(x) {
-        Ok(d) => evaluate(pre, window, &d, spec),
-        Err(_) => Evaluation::WORST,
-    }
+) -> DesignObjective<'a> {
+    DesignObjective { pre, window, spec }
 }
 
 /// Runs `strategy` on the window samples `window` (indices into `pre.samples`).
@@ -195,7 +218,7 @@ fn per_sample(
         optima.push(swarm.best());
     }
     let whole = objective(pre, samples, &spec);
-    let scored: Vec<Evaluation> = optima.iter().map(|(_, x)| whole(x)).collect();
+    let scored: Vec<Evaluation> = optima.iter().map(|(_, x)| whole.evaluate(x)).collect();
     let representative = (0..scored.len())
         .reduce(|best, i| {
             if scored[i].better_than(&scored[best]) {
@@ -207,7 +230,7 @@ fn per_sample(
         .expect("window is not empty");
     let mean_x = mean(optima.iter().map(|(_, x)| x.as_slice()));
     let outcome = PerSampleOutcome {
-        mean: (whole(&mean_x), mean_x.clone()),
+        mean: (whole.evaluate(&mean_x), mean_x.clone()),
         spread: spread(optima.iter().map(|(_, x)| x.as_slice()), &mean_x),
         representative,
         representative_eval: scored[representative],
@@ -286,7 +309,7 @@ mod tests {
         let strategy = Strategy::PerSample {
             iterations_per_sample: 5,
         };
-        let spec = CostSpec::new(Objective::ForceAndTorque);
+        let spec = CostSpec::new(CostObjective::ForceAndTorque);
         let out = run(
             &pre,
             &window,
@@ -304,7 +327,10 @@ mod tests {
         // The representative is the best optimum on the whole window.
         let samples = window_samples(&pre, &window).unwrap();
         let whole = objective(&pre, &samples, &spec);
-        assert!(ps.optima.iter().all(|(_, x)| !whole(x).better_than(&out.best)));
+        assert!(ps
+            .optima
+            .iter()
+            .all(|(_, x)| !whole.evaluate(x).better_than(&out.best)));
     }
 
     #[test]
@@ -336,7 +362,7 @@ mod tests {
             &pre,
             &[],
             Strategy::Hmil,
-            CostSpec::new(Objective::HumanInTheLoop),
+            CostSpec::new(CostObjective::HumanInTheLoop),
             default_bounds(),
             settings(),
             &mut |_| true,

@@ -7,9 +7,11 @@ use pyo3::types::PyDict;
 use rayon::prelude::*;
 use robowalk_core::analysis::{analyze, Analysis, LegSeries};
 use robowalk_core::augmented::{Attachment, AugmentedSettings, Phase, Precompute};
-use robowalk_core::cost::{evaluate, CostSpec, CostTerms, Evaluation, Objective};
+use robowalk_core::cost::{CostSpec, CostTerms, Evaluation, Objective};
+use robowalk_core::cost_batch::evaluate_many;
 use robowalk_core::pso::{Bounds, Progress, PsoSettings, StopReason};
 use robowalk_core::robot::Design;
+use robowalk_core::simd::LANES;
 use robowalk_core::spatial::Vec2;
 use robowalk_core::strategy::{self, window_samples, Strategy, StrategyResult};
 
@@ -442,10 +444,14 @@ impl Problem {
             .collect::<PyResult<Vec<_>>>()?;
         let rows = run_detached(py, || {
             let samples = window_samples(&self.pre, &window)?;
-            Ok(parsed
-                .par_iter()
-                .flat_map_iter(|d| evaluation_row(&evaluate(&self.pre, &samples, d, &spec)))
-                .collect::<Vec<f64>>())
+            let mut evals = vec![Evaluation::WORST; parsed.len()];
+            parsed
+                .par_chunks(LANES)
+                .zip(evals.par_chunks_mut(LANES))
+                .for_each(|(designs, out)| {
+                    evaluate_many(&self.pre, &samples, designs, &spec, out);
+                });
+            Ok(evals.iter().flat_map(evaluation_row).collect::<Vec<f64>>())
         })?;
         array(py, rows, &[parsed.len(), 9])
     }
