@@ -127,3 +127,16 @@ def test_comparison_table_has_a_row_per_design(comparison):
     assert md.count("\n") == 6 and "peak |Tm|" in md
     csv = comparison.to_csv().splitlines()
     assert len(csv) == 5 and csv[0].startswith("design,L,r,R")
+
+
+def test_hmil_optimum_over_seeds_has_the_lowest_knee_torque(aug):
+    # The J₃ surface has two basins (L ≈ 0.26 m, r ≈ 0.72 m at J₃ ≈ 95.3e3, and
+    # L = 0.65 m, r = 0.33 m at ≈ 107.2e3); a single PSO run may settle in the worse one.
+    # The best optimum over a few seeds is the HMIL design; it beats strategy 2's.
+    def best(strategy):
+        runs = [rw.optimize(aug, strategy=strategy, seed=s, progress=False) for s in range(4)]
+        return min(runs, key=lambda r: (r.violation, r.fun))
+
+    hmil, whole = best("hmil"), best("whole-gait")
+    assert hmil.analysis.mean_knee_torque[0] < whole.analysis.mean_knee_torque[0]
+    assert hmil.analysis.peak_motor_torque < whole.analysis.peak_motor_torque
