@@ -367,7 +367,7 @@ def analyze(
     aug = (
         model
         if isinstance(model, AugmentedModel)
-        else _augmented(model, gait, p, device, attachment)
+        else AugmentedModel.build(model, gait, p, device, attachment)
     )
     if design is None:
         design = Design.intuitive()
@@ -379,20 +379,6 @@ def analyze(
     if require_reachable and len(idx) and not np.any(raw["reachable"]):
         raise aug.unreachable_error(design, idx)
     return _from_core(aug, design, idx, raw, real_number(y_floor, "y_floor", unit="m"))
-
-
-def _augmented(
-    model: HumanModel,
-    gait: Gait | None,
-    p: float,
-    device: Device | None,
-    attachment: Attachment | None,
-) -> AugmentedModel:
-    if gait is not None and not isinstance(gait, Gait):
-        raise ConfigError(f"gait: expected a Gait, got {type(gait).__name__}")
-    return AugmentedModel(
-        model, gait if gait is not None else Gait.default(model), p, device, attachment
-    )
 
 
 def _from_core(

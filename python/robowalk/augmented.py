@@ -184,6 +184,20 @@ class AugmentedModel:
             self.device.to_dict(self.p),
         )
 
+    @classmethod
+    def build(
+        cls,
+        model: HumanModel,
+        gait: Gait | None = None,
+        p: float = 0.33,
+        device: Device | None = None,
+        attachment: Attachment | None = None,
+    ) -> AugmentedModel:
+        """As the constructor, with the bundled walk when ``gait`` is None."""
+        if gait is not None and not isinstance(gait, Gait):
+            raise ConfigError(f"gait: expected a Gait, got {type(gait).__name__}")
+        return cls(model, gait if gait is not None else Gait.default(model), p, device, attachment)
+
     def mean_com_in_pelvis(self) -> np.ndarray:
         """The whole-body COM in the pelvis frame, averaged over every sample (m)."""
         com = self.model.center_of_mass(self.gait.q)

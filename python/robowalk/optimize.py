@@ -159,7 +159,7 @@ def optimize(
     aug = (
         model
         if isinstance(model, AugmentedModel)
-        else _augmented(model, gait, p, device, attachment)
+        else AugmentedModel.build(model, gait, p, device, attachment)
     )
     names, lower, upper = bounds_arrays(bounds, bool(extended))
     idx = aug.window(window)
@@ -276,20 +276,6 @@ def _check_reachable_box(
         sample=k,
         time=t,
         reason=reason,
-    )
-
-
-def _augmented(
-    model: HumanModel,
-    gait: Gait | None,
-    p: float,
-    device: Device | None,
-    attachment: Attachment | None,
-) -> AugmentedModel:
-    if gait is not None and not isinstance(gait, Gait):
-        raise ConfigError(f"gait: expected a Gait, got {type(gait).__name__}")
-    return AugmentedModel(
-        model, gait if gait is not None else Gait.default(model), p, device, attachment
     )
 
 

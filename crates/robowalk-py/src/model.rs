@@ -121,6 +121,18 @@ pub fn states<'a>(
     .map_err(|e| crate::convert::to_py_err(py, e))
 }
 
+/// An `(n, dof)` array of configurations (checked), and `n`.
+fn configurations<'a>(
+    py: Python<'_>,
+    model: &HumanModel,
+    q: &'a PyReadonlyArrayDyn<'_, f64>,
+) -> PyResult<(&'a [f64], usize)> {
+    expect_shape(py, q, "q", &[None, Some(model.dof())])?;
+    let qs = flat(py, q, "q")?;
+    batch::check_rows(model, "q", qs).map_err(|e| crate::convert::to_py_err(py, e))?;
+    Ok((qs, q.shape()[0]))
+}
+
 fn one_state(
     py: Python<'_>,
     model: &HumanModel,
@@ -336,10 +348,7 @@ impl Model {
         q: PyReadonlyArrayDyn<'py, f64>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let m = &self.inner;
-        expect_shape(py, &q, "q", &[None, Some(m.dof())])?;
-        let qs = flat(py, &q, "q")?;
-        batch::check_rows(m, "q", qs).map_err(|e| crate::convert::to_py_err(py, e))?;
-        let n = q.shape()[0];
+        let (qs, n) = configurations(py, m, &q)?;
         let out = run_detached(py, || Ok(batch::mass_matrices(m, qs, n)))?;
         array(py, out, &[n, m.dof(), m.dof()])
     }
@@ -384,10 +393,7 @@ impl Model {
         q: PyReadonlyArrayDyn<'py, f64>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let m = &self.inner;
-        expect_shape(py, &q, "q", &[None, Some(m.dof())])?;
-        let qs = flat(py, &q, "q")?;
-        batch::check_rows(m, "q", qs).map_err(|e| crate::convert::to_py_err(py, e))?;
-        let n = q.shape()[0];
+        let (qs, n) = configurations(py, m, &q)?;
         let out = run_detached(py, || Ok(batch::body_poses(m, qs, n)))?;
         array(py, out, &[n, m.body_count(), 3])
     }
