@@ -30,3 +30,21 @@ def generic() -> robowalk.HumanModel:
 def walk_gait(subject01: robowalk.HumanModel) -> robowalk.Gait:
     """The bundled walk with its measured GRF, through OpenSim's ID pipeline (6 Hz)."""
     return robowalk.Gait.default(subject01)
+
+
+@pytest.fixture(scope="session")
+def model(subject01: robowalk.HumanModel) -> robowalk.HumanModel:
+    """The default model, by the name most tests use."""
+    return subject01
+
+
+@pytest.fixture(scope="session")
+def gait(walk_gait: robowalk.Gait) -> robowalk.Gait:
+    """The bundled walk, by the name most tests use."""
+    return walk_gait
+
+
+@pytest.fixture(scope="session")
+def aug(model: robowalk.HumanModel, gait: robowalk.Gait) -> robowalk.AugmentedModel:
+    """The default model and walk with the default device (p = 0.33)."""
+    return robowalk.AugmentedModel(model, gait)

@@ -17,21 +17,6 @@ from robowalk.io.storage import read_storage
 
 
 @pytest.fixture(scope="module")
-def model() -> rw.HumanModel:
-    return rw.HumanModel.default()
-
-
-@pytest.fixture(scope="module")
-def gait(model: rw.HumanModel) -> rw.Gait:
-    return rw.Gait.default(model)
-
-
-@pytest.fixture(scope="module")
-def aug(model: rw.HumanModel, gait: rw.Gait) -> rw.AugmentedModel:
-    return rw.AugmentedModel(model, gait)
-
-
-@pytest.fixture(scope="module")
 def intuitive(aug: rw.AugmentedModel) -> rw.Analysis:
     return rw.analyze(aug, design=rw.Design.intuitive())
 

@@ -40,21 +40,6 @@ FAST = settings(
 )
 
 
-@pytest.fixture(scope="module")
-def model() -> rw.HumanModel:
-    return rw.HumanModel.default()
-
-
-@pytest.fixture(scope="module")
-def gait(model: rw.HumanModel) -> rw.Gait:
-    return rw.Gait.default(model)
-
-
-@pytest.fixture(scope="module")
-def aug(model: rw.HumanModel, gait: rw.Gait) -> rw.AugmentedModel:
-    return rw.AugmentedModel(model, gait)
-
-
 def outcome(f: Callable[[], Any]) -> Any:
     """Runs ``f``: its result, or the RobowalkError it raised. Anything else fails."""
     try:

@@ -103,16 +103,6 @@ def test_batched_core_calls_do_not_depend_on_threads(by_threads, key: str) -> No
 # -- Python threads ------------------------------------------------------------------------
 
 
-@pytest.fixture(scope="module")
-def model() -> rw.HumanModel:
-    return rw.HumanModel.default()
-
-
-@pytest.fixture(scope="module")
-def aug(model: rw.HumanModel) -> rw.AugmentedModel:
-    return rw.AugmentedModel(model, rw.Gait.default(model))
-
-
 def _signature(r: rw.OptimizeResult) -> tuple:
     return (
         r.x.to_vector(extended=True).tobytes(),

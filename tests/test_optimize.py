@@ -15,12 +15,6 @@ import robowalk as rw
 
 
 @pytest.fixture(scope="module")
-def aug() -> rw.AugmentedModel:
-    model = rw.HumanModel.default()
-    return rw.AugmentedModel(model, rw.Gait.default(model))
-
-
-@pytest.fixture(scope="module")
 def comparison(aug: rw.AugmentedModel) -> rw.Comparison:
     model, gait = aug.model, aug.gait
     return rw.compare(model, gait, progress=False)

@@ -28,16 +28,6 @@ PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 
 
 @pytest.fixture(scope="module")
-def model() -> robowalk.HumanModel:
-    return robowalk.HumanModel.default()
-
-
-@pytest.fixture(scope="module")
-def gait(model: robowalk.HumanModel) -> robowalk.Gait:
-    return robowalk.Gait.default(model)
-
-
-@pytest.fixture(scope="module")
 def comparison(model: robowalk.HumanModel, gait: robowalk.Gait) -> robowalk.Comparison:
     return robowalk.compare(
         model, gait, particles=30, iterations=6, iterations_per_sample=2, progress=False

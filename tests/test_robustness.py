@@ -49,11 +49,6 @@ FUZZ = settings(
 )
 
 
-@pytest.fixture(scope="module")
-def model() -> rw.HumanModel:
-    return rw.HumanModel.default()
-
-
 def outcome(f: Callable[[], Any]) -> Any:
     """``f()``'s result, or the package error it raised; any other exception fails."""
     try:

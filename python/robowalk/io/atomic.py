@@ -11,8 +11,8 @@ from __future__ import annotations
 
 import contextlib
 import os
+import secrets
 import shutil
-import tempfile
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -22,9 +22,11 @@ __all__ = ["atomic_directory", "atomic_write_bytes", "atomic_write_text"]
 def atomic_write_bytes(path: str | os.PathLike[str], data: bytes) -> None:
     """Writes ``data`` to ``path`` atomically (temporary file + rename)."""
     target = Path(path)
-    tmp: str | None = None
+    # The temporary name is chosen before anything is created, so an interrupt at any
+    # point leaves nothing the clean-up does not know of.
+    tmp: Path | None = _temporary_name(target, ".tmp")
     try:
-        fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
+        fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600)
         with os.fdopen(fd, "wb") as f:
             f.write(data)
             f.flush()
@@ -34,7 +36,7 @@ def atomic_write_bytes(path: str | os.PathLike[str], data: bytes) -> None:
         tmp = None
     finally:
         if tmp is not None:
-            _remove(Path(tmp))
+            _remove(tmp)
 
 
 def atomic_write_text(path: str | os.PathLike[str], text: str) -> None:
@@ -51,9 +53,9 @@ def atomic_directory(path: str | os.PathLike[str]) -> Iterator[Path]:
     """
     target = Path(path).absolute()
     target.parent.mkdir(parents=True, exist_ok=True)
-    tmp: Path | None = None
+    tmp: Path | None = _temporary_name(target, ".tmp")
     try:
-        tmp = Path(tempfile.mkdtemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent))
+        os.mkdir(tmp, 0o700)
         yield tmp
         os.chmod(tmp, 0o777 & ~_umask())
         _swap_into_place(tmp, target)
@@ -63,11 +65,19 @@ def atomic_directory(path: str | os.PathLike[str]) -> Iterator[Path]:
             _remove(tmp)
 
 
+def _temporary_name(target: Path, suffix: str) -> Path:
+    """A hidden sibling name of ``target`` that does not exist yet."""
+    while True:
+        name = target.with_name(f".{target.name}.{secrets.token_hex(6)}{suffix}")
+        if not name.exists():
+            return name
+
+
 def _swap_into_place(tmp: Path, target: Path) -> None:
     if not target.exists():
         os.replace(tmp, target)
         return
-    old = target.with_name(f".{target.name}.{os.getpid()}.{id(tmp):x}.old")
+    old = _temporary_name(target, ".old")
     os.replace(target, old)
     try:
         os.replace(tmp, target)
