@@ -19,6 +19,7 @@ __all__ = [
     "MAX_PARTICLES",
     "SETTINGS_KEYS",
     "Model",
+    "NaturalSpline",
     "Problem",
     "Tree",
     "__version__",
@@ -108,6 +109,20 @@ class Model:
     ) -> tuple[_Array, _Array]: ...
     def bias_forces(self, q: _Array, qd: _Array) -> _Array: ...
     def gravity_forces(self, q: _Array) -> _Array: ...
+
+@final
+class NaturalSpline:
+    """The natural interpolating spline of degree ``2·half_order − 1`` through the
+    columns of ``(x, y)`` (OpenSim's GCVSpline with zero error variance); outside the
+    data, the Taylor polynomial of degree ``half_order − 1`` at the nearer end."""
+
+    def __new__(cls, x: _Array, y: _Array, half_order: int) -> NaturalSpline: ...
+    def __call__(self, t: _Array, nu: int = 0) -> _Array:
+        """The ``nu``-th derivative at ``t`` (``(m,)``): an ``(m, cols)`` array."""
+    @property
+    def cols(self) -> int: ...
+    @property
+    def half_order(self) -> int: ...
 
 @final
 class Tree:

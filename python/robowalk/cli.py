@@ -2698,10 +2698,6 @@ def _figure_pool(args: argparse.Namespace) -> Any:
         _use_agg()  # drawn here; the workers choose Agg themselves (and import matplotlib)
     with FigurePool(workers) as pool:
         args.figure_pool = pool
-        # after the workers are forked: the splines' scipy.interpolate, meanwhile
-        from robowalk.smoothing import preload_scipy
-
-        preload_scipy("interpolate")
         yield pool
 
 

@@ -226,44 +226,21 @@ class _NaturalSpline:
     (``GCVSpline`` → ``SplineFitter::fitFromErrorVariance(degree, x, y, 0)``): knots at
     the data abscissae, ``C^{2m−2}``, and derivatives ``m … 2m−2`` zero at both end
     knots. Outside ``[x₀, x_{n−1}]`` it continues as the Taylor polynomial of degree
-    ``m−1`` at the nearer end, as ``splder`` (Simbody gcvspl.cpp) does.
+    ``m−1`` at the nearer end, as ``splder`` (Simbody gcvspl.cpp) does. The fit and the
+    evaluation are the core's (``robowalk._core.NaturalSpline``, docs/model.md §4): a
+    banded B-spline system, agreeing with ``scipy.interpolate.make_interp_spline`` with
+    the same end conditions to round-off.
     """
 
     def __init__(self, x: np.ndarray, y: np.ndarray, half_order: int) -> None:
-        interpolate = _scipy("interpolate")
-        m = half_order
-        self.m = m
-        self.x = x
-        k = 2 * m - 1
-        if m == 1:
-            self._spl = interpolate.make_interp_spline(x, y, k=1, axis=0)
-        else:
-            zero = np.zeros(y.shape[1:])
-            bc = [(d, zero) for d in range(m, 2 * m - 1)]
-            self._spl = interpolate.make_interp_spline(x, y, k=k, bc_type=(bc, bc), axis=0)
-        # Taylor coefficients of the natural extension at both ends.
-        self._ends = [
-            [self._spl(x[0], nu=d) for d in range(m)],
-            [self._spl(x[-1], nu=d) for d in range(m)],
-        ]
+        from robowalk import _core
+
+        self._spl = _core.NaturalSpline(
+            np.ascontiguousarray(x, dtype=float), np.ascontiguousarray(y, dtype=float), half_order
+        )
 
     def __call__(self, t: np.ndarray, nu: int = 0) -> np.ndarray:
-        out = np.asarray(self._spl(t, nu=nu))
-        lo = t < self.x[0]
-        hi = t > self.x[-1]
-        if lo.any() or hi.any():
-            for mask, x0, coefs in (
-                (lo, self.x[0], self._ends[0]),
-                (hi, self.x[-1], self._ends[1]),
-            ):
-                if not mask.any():
-                    continue
-                h = (t[mask] - x0)[:, None]
-                acc = np.zeros((int(mask.sum()), out.shape[1]))
-                for d in range(nu, self.m):
-                    acc += coefs[d][None, :] * h ** (d - nu) / math.factorial(d - nu)
-                out[mask] = acc
-        return out
+        return np.asarray(self._spl(np.ascontiguousarray(t, dtype=float), nu))
 
 
 # --------------------------------------------------------------------------- #

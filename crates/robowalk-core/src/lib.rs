@@ -55,6 +55,7 @@ pub mod robot;
 pub mod simd;
 pub mod spatial;
 pub mod spatial3;
+pub mod spline;
 pub mod strategy;
 #[cfg(any(test, feature = "fixtures"))]
 pub mod test_models;

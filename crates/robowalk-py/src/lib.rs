@@ -7,6 +7,7 @@ use pyo3::prelude::*;
 mod convert;
 mod model;
 mod problem;
+mod spline;
 mod tree;
 
 #[pymodule]
@@ -14,6 +15,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<model::Model>()?;
     m.add_class::<problem::Problem>()?;
     m.add_class::<tree::Tree>()?;
+    m.add_class::<spline::NaturalSpline>()?;
     m.add_function(wrap_pyfunction!(model::point_force_wrench, m)?)?;
     m.add_function(wrap_pyfunction!(problem::leg_links, m)?)?;
     m.add_function(wrap_pyfunction!(problem::optimize_population, m)?)?;

@@ -66,7 +66,7 @@ impl Function {
             Function::Constant(c) => c.is_finite(),
             Function::Linear { slope, intercept } => slope.is_finite() && intercept.is_finite(),
             Function::Spline(s) => finite(&s.b) && finite(&s.c) && finite(&s.d),
-            Function::Natural(s) => finite(&s.c) && finite(&s.a),
+            Function::Natural(_) => true, // checked when fitted
             Function::Polynomial(c) => !c.is_empty() && finite(c),
             Function::Multiplier { scale, inner } => {
                 if depth >= MAX_NESTING {
@@ -195,93 +195,31 @@ impl SimmSpline {
     }
 }
 
-/// The interpolating natural spline of degree `k = 2m − 1` (OpenSim's `GCVSpline` with
-/// error variance 0, evaluated as the same function): `s(t) = Σᵢ cᵢ |t − xᵢ|ᵏ + Σ_{j<m} aⱼ tʲ`
-/// with `s(xᵢ) = yᵢ` and `Σᵢ cᵢ xᵢʲ = 0` for `j < m` (the natural end conditions), one
-/// dense solve when built.
+/// OpenSim's `GCVSpline` without smoothing (error variance 0): the natural spline of
+/// degree `2m − 1` through its points, [`crate::spline::NaturalSpline`] (docs/model.md
+/// §16.2), continued outside as a polynomial of degree `m − 1`.
 #[derive(Clone, Debug, PartialEq)]
-pub struct NaturalSpline {
-    x: Vec<f64>,
-    c: Vec<f64>,
-    a: Vec<f64>,
-    k: i32,
-}
+pub struct NaturalSpline(crate::spline::NaturalSpline);
 
 impl NaturalSpline {
     /// The spline of half order `m` (degree `2m − 1`) through `(x, y)`: `n ≥ 2m` finite
     /// points, `x` strictly increasing (OpenSim requires `n ≥ 2m` too).
     pub fn new(x: Vec<f64>, y: Vec<f64>, m: usize) -> Result<Self> {
-        let n = x.len();
-        if m == 0 || m > 5 {
+        if y.len() != x.len() {
             return Err(Error::Model(format!(
-                "GCVSpline: half order {m}: expected 1 to 5 (degree 1 to 9)"
+                "GCVSpline: {} x and {} y values",
+                x.len(),
+                y.len()
             )));
         }
-        if n != y.len() || n < 2 * m {
-            return Err(Error::Model(format!(
-                "GCVSpline: {n} x and {} y values; a spline of degree {} needs at least {} points",
-                y.len(),
-                2 * m - 1,
-                2 * m
-            )));
-        }
-        if x.iter().chain(&y).any(|v| !v.is_finite()) || x.windows(2).any(|w| w[1] <= w[0]) {
-            return Err(Error::Model(
-                "GCVSpline: x and y must be finite, x strictly increasing".into(),
-            ));
-        }
-        let k = (2 * m - 1) as i32;
-        let size = n + m;
-        let mut a = nalgebra::DMatrix::<f64>::zeros(size, size);
-        let mut b = nalgebra::DVector::<f64>::zeros(size);
-        for i in 0..n {
-            for j in 0..n {
-                a[(i, j)] = (x[i] - x[j]).abs().powi(k);
-            }
-            for j in 0..m {
-                a[(i, n + j)] = x[i].powi(j as i32);
-                a[(n + j, i)] = x[i].powi(j as i32);
-            }
-            b[i] = y[i];
-        }
-        let sol = a
-            .lu()
-            .solve(&b)
-            .ok_or_else(|| Error::Model("GCVSpline: the interpolation system is singular".into()))?;
-        Ok(NaturalSpline {
-            c: sol.rows(0, n).iter().copied().collect(),
-            a: sol.rows(n, m).iter().copied().collect(),
-            x,
-            k,
-        })
+        crate::spline::NaturalSpline::fit(&x, &y, 1, m)
+            .map(NaturalSpline)
+            .map_err(|e| Error::Model(format!("GCVSpline: {e}")))
     }
 
     /// `(s, s′, s″)` at `t`.
     pub fn eval(&self, t: f64) -> (f64, f64, f64) {
-        let k = self.k;
-        let kf = f64::from(k);
-        let (mut f, mut d1, mut d2) = (0.0, 0.0, 0.0);
-        for (&xi, &ci) in self.x.iter().zip(&self.c) {
-            let r = t - xi;
-            let ar = r.abs();
-            f += ci * ar.powi(k);
-            d1 += ci * kf * ar.powi(k - 1) * r.signum();
-            if k >= 2 {
-                d2 += ci * kf * (kf - 1.0) * ar.powi(k - 2);
-            }
-        }
-        for (j, &aj) in self.a.iter().enumerate() {
-            let jf = j as f64;
-            let ji = j as i32;
-            f += aj * t.powi(ji);
-            if j >= 1 {
-                d1 += aj * jf * t.powi(ji - 1);
-            }
-            if j >= 2 {
-                d2 += aj * jf * (jf - 1.0) * t.powi(ji - 2);
-            }
-        }
-        (f, d1, d2)
+        self.0.eval_scalar(t)
     }
 }
 
