@@ -33,6 +33,24 @@ def test_iir_pass_is_scipy_lfilter_bit_for_bit(seed):
     assert np.array_equal(smoothing._lfilter(num, den, x, zi), expected)
 
 
+def test_the_3d_model_is_imported_on_first_use():
+    code = (
+        "import sys, robowalk, robowalk.cli\n"
+        "print('robowalk.exact_model' in sys.modules, 'robowalk.io.osim.exact' in sys.modules)\n"
+        "from robowalk import ExactModel, InverseDynamicsSetup, PopulationResult, adjustable\n"
+        "import robowalk.exact_model as em, robowalk.sweep\n"
+        "print(ExactModel is em.ExactModel is robowalk.ExactModel, callable(robowalk.sweep))\n"
+        "print(all(n in dir(robowalk) for n in robowalk.__all__))"
+    )
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.split() == ["False", "False", "True", "True", "True"]
+    import robowalk
+
+    with pytest.raises(AttributeError, match="no attribute 'nothing'"):
+        robowalk.nothing  # noqa: B018
+
+
 def test_preloaded_scipy_is_the_module_smooth_scipy_uses():
     smoothing.preload_scipy("interpolate")
     module = smoothing._scipy("interpolate")

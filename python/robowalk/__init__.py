@@ -23,6 +23,8 @@ Units are SI (m, kg, s, N, N·m, rad) everywhere except where a name says ``_deg
 or ``_rpm``. Errors are :class:`RobowalkError` subclasses (see :mod:`robowalk.errors`).
 """
 
+from typing import TYPE_CHECKING
+
 from robowalk import _startup
 
 _startup.exit_quietly_on_ctrl_c()
@@ -41,18 +43,51 @@ from robowalk.errors import (  # noqa: E402
     MotionFileError,
     RobowalkError,
 )
-from robowalk.exact_model import ExactModel  # noqa: E402
 from robowalk.gait import PHASES, Gait  # noqa: E402
-from robowalk.id_setup import InverseDynamicsSetup  # noqa: E402
 from robowalk.inverse_dynamics import InverseDynamics, inverse_dynamics  # noqa: E402
 from robowalk.landscape import Landscape, landscape  # noqa: E402
 from robowalk.model import HumanModel, PointLoad  # noqa: E402
 from robowalk.optimize import Comparison, OptimizeResult, compare, optimize  # noqa: E402
 from robowalk.pareto import ParetoResult, pareto  # noqa: E402
-from robowalk.population_design import AdjustableResult, PopulationResult, adjustable  # noqa: E402
-from robowalk.scaling import Subject, population  # noqa: E402
 from robowalk.sensitivity import SensitivityResult, sensitivity  # noqa: E402
 from robowalk.sweep import Task, sweep, sweep_tasks  # noqa: E402
+
+if TYPE_CHECKING:  # the lazy members, for type checkers
+    from robowalk.exact_model import ExactModel
+    from robowalk.id_setup import InverseDynamicsSetup
+    from robowalk.population_design import AdjustableResult, PopulationResult, adjustable
+    from robowalk.scaling import Subject, population
+
+#: What ``import robowalk`` does not import until first used (the 3D model's modules
+#: take ~60 ms to import, and a ``robowalk compare`` needs none of them). A member
+#: named like its own module (``sweep``, ``pareto``, ...) cannot be lazy: importing the
+#: submodule would rebind the package's attribute to the module.
+_LAZY = {
+    "ExactModel": "robowalk.exact_model",
+    "InverseDynamicsSetup": "robowalk.id_setup",
+    "AdjustableResult": "robowalk.population_design",
+    "PopulationResult": "robowalk.population_design",
+    "adjustable": "robowalk.population_design",
+    "Subject": "robowalk.scaling",
+    "population": "robowalk.scaling",
+}
+
+
+def __getattr__(name: str) -> object:
+    """The members of :data:`_LAZY`, imported on first access (PEP 562)."""
+    module = _LAZY.get(name)
+    if module is None:
+        raise AttributeError(f"module 'robowalk' has no attribute {name!r}")
+    import importlib
+
+    value = getattr(importlib.import_module(module), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted(set(globals()) | set(_LAZY))
+
 
 __all__ = [
     "DEFAULT_BOUNDS",

@@ -13,9 +13,11 @@ are comparable to round-off. ``method="scipy"`` uses ``filtfilt`` + cubic spline
 from __future__ import annotations
 
 import os
+import sys
 import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -31,11 +33,13 @@ from robowalk.errors import (
     real_array,
     real_number,
 )
-from robowalk.exact_model import ExactModel
 from robowalk.io.loads import ExternalLoads, read_external_loads
 from robowalk.io.storage import Storage, read_storage
 from robowalk.model import HumanModel, PointLoad
 from robowalk.smoothing import Smoothed, loads_at, smooth_opensim, smooth_scipy
+
+if TYPE_CHECKING:
+    from robowalk.exact_model import ExactModel
 
 __all__ = ["PHASES", "Gait", "contact_from_kinematics", "phases_from_contact"]
 
@@ -44,6 +48,14 @@ _MAX_SAMPLES = 10_000_000
 
 #: The phase labels, in the order of their codes (0..3) in the core.
 PHASES = ("DSP", "SSP_L", "SSP_R", "FLIGHT")
+
+
+def is_exact(model: object) -> bool:
+    """Whether ``model`` is a :class:`~robowalk.ExactModel`, without importing the 3D
+    model's modules (``import robowalk`` leaves them out until used: an ExactModel can
+    exist only once its module is imported)."""
+    module = sys.modules.get("robowalk.exact_model")
+    return module is not None and isinstance(model, module.ExactModel)
 
 
 @dataclass(frozen=True, eq=False)
@@ -206,7 +218,7 @@ class Gait:
             If a setting is out of range.
         """
         model = HumanModel.default() if model is None else model
-        if not isinstance(model, (HumanModel, ExactModel)):
+        if not isinstance(model, HumanModel) and not is_exact(model):
             raise ConfigError(
                 f"model: expected a HumanModel or ExactModel, got {type(model).__name__}"
             )
@@ -586,7 +598,7 @@ def _check_direction(model: HumanModel | ExactModel, q: np.ndarray, motion: str)
     """Warns when the walk goes mainly along ground z (robowalk walks along x): by the
     pelvis's travel when it travels (over 0.5 m), else by where the pelvis faces (its x
     axis, e.g. on a treadmill)."""
-    if not isinstance(model, ExactModel) or q.shape[0] < 2:
+    if not is_exact(model) or q.shape[0] < 2:
         return
     poses = model.body_poses(q)[model.sides.pelvis]
     travel = np.abs(poses[-1, :3, 3] - poses[0, :3, 3])
@@ -674,7 +686,7 @@ def contact_from_kinematics(
     sides = model.sides
     lowest = []
     for heel, toe in zip(sides.heels, sides.toes, strict=True):
-        if isinstance(model, ExactModel):
+        if is_exact(model):
             heights = [model.point_kinematics(p, (0.0,) * 3, q)[:, 0, 1] for p in (heel, toe)]
         else:
             heights = [model.point_kinematics(p, (0.0, 0.0), q)[:, 1] for p in (heel, toe)]

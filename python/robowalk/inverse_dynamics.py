@@ -11,15 +11,18 @@ from __future__ import annotations
 import os
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from robowalk._arrays import read_only_fields
 from robowalk.errors import ConfigError
-from robowalk.exact_model import ExactModel
-from robowalk.gait import Gait
+from robowalk.gait import Gait, is_exact
 from robowalk.io.storage import write_storage
 from robowalk.model import HumanModel
+
+if TYPE_CHECKING:
+    from robowalk.exact_model import ExactModel
 
 __all__ = ["InverseDynamics", "inverse_dynamics", "opensim_labels"]
 
@@ -186,7 +189,7 @@ def inverse_dynamics(
     >>> ids.column("knee_angle_r").shape
     (151,)
     """
-    if not isinstance(model, (HumanModel, ExactModel)):
+    if not isinstance(model, HumanModel) and not is_exact(model):
         raise ConfigError(f"model: expected a HumanModel or ExactModel, got {type(model).__name__}")
     if not isinstance(gait, Gait):
         raise ConfigError(f"gait: expected a Gait, got {type(gait).__name__}")

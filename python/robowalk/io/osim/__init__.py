@@ -81,7 +81,6 @@ topological order, canonical frames, the :class:`~robowalk.model_spec.ModelSpec`
 
 from __future__ import annotations
 
-from robowalk.io.osim.exact import read_osim_exact
 from robowalk.io.osim.functions import (
     Constant,
     LinearFunction,
@@ -100,3 +99,13 @@ __all__ = [
     "read_osim",
     "read_osim_exact",
 ]
+
+
+def __getattr__(name: str) -> object:
+    """``read_osim_exact``, imported on first use: the 3D reader is not needed to read a
+    planar model (PEP 562)."""
+    if name == "read_osim_exact":
+        from robowalk.io.osim.exact import read_osim_exact
+
+        return read_osim_exact
+    raise AttributeError(f"module 'robowalk.io.osim' has no attribute {name!r}")
