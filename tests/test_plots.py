@@ -257,6 +257,31 @@ def test_convergence_extended_variables(model, gait):
     assert "O offset x (m)" in ylabels and "E offset x (m)" in ylabels
 
 
+def _axes_boxes(fig: Figure) -> np.ndarray:
+    engine = fig.get_layout_engine()
+    engine.execute(fig)
+    return np.array([ax.get_window_extent().extents for ax in fig.axes])
+
+
+def test_compare_figures_are_laid_out_as_the_constrained_layout_would(comparison, analyses):
+    """The five figures of every compare are laid out without a draw (rp._GridLayout),
+    leaving the room the constrained layout leaves: the same axes boxes to 2 px."""
+
+    def figures():
+        for result in comparison.results.values():
+            yield rp.convergence(result, bounds=robowalk.DEFAULT_BOUNDS)
+        yield rp.knee_torque(analyses, leg="left")
+        yield rp.speed_torque(analyses, leg="left")
+
+    for fig, reference in zip(figures(), figures(), strict=True):
+        assert isinstance(fig.get_layout_engine(), rp._GridLayout)
+        reference.set_layout_engine("constrained")
+        np.testing.assert_allclose(_axes_boxes(fig), _axes_boxes(reference), atol=2.0)
+        for ax in fig.axes:  # the axis labels where the draw would have put them
+            assert ax.yaxis.label.get_window_extent().x1 < ax.bbox.x0
+            assert ax.xaxis.label.get_window_extent().y1 < ax.bbox.y0
+
+
 # -- save ---------------------------------------------------------------------------
 
 

@@ -32,7 +32,11 @@ from typing import Any
 import numpy as np
 from matplotlib import pyplot as plt
 from matplotlib.figure import Figure
+from matplotlib.layout_engine import LayoutEngine
 from matplotlib.patches import Patch
+from matplotlib.text import Text
+from matplotlib.ticker import Locator, NullLocator
+from matplotlib.transforms import Bbox
 
 from robowalk.errors import ConfigError, RobowalkError
 from robowalk.io.atomic import atomic_write_bytes
@@ -106,10 +110,304 @@ def design_colors() -> dict[str, str]:
 # -- helpers ------------------------------------------------------------------------
 
 
-def _figure(width: float, height: float) -> Figure:
+def _figure(
+    width: float, height: float, layout: str | LayoutEngine | None = "constrained"
+) -> Figure:
     # at the saving resolution, so the layout computed in the one draw of save() holds
-    fig = plt.figure(figsize=(width, height), dpi=DPI, layout="constrained")
+    fig = plt.figure(figsize=(width, height), dpi=DPI, layout=layout)
     return fig
+
+
+#: The padding of :class:`_GridLayout` (points) around the figure and on each side of
+#: each axes' decorations and of the suptitle: the constrained layout's default
+#: ``w_pad``/``h_pad`` (0.04167 in). (Its ``wspace``/``hspace``, 0.02 of the figure
+#: shared by the columns or rows, is below this in the figures that use the grid.)
+_LAYOUT_PAD = 3.0
+
+
+def _spec(ax: Any) -> Any:
+    """The subplot spec of an axes on a grid (the layout keeps only those)."""
+    spec = ax.get_subplotspec()
+    assert spec is not None, "an axes on a grid"
+    return spec
+
+
+class _GridLayout(LayoutEngine):
+    """The layout of a figure's one grid of axes, measured without drawing it.
+
+    A stand-in for ``layout="constrained"`` at a fraction of its cost (that one takes
+    the tight box of every axes, i.e. lays out all their ticks, twice: ~0.2 s of a
+    five-panel figure) that leaves the same room: each row and column of the grid gets
+    the largest decorations of its axes plus :data:`_LAYOUT_PAD` on each side, the
+    axes share what is left evenly. Only the texts that set the margins are measured,
+    not drawn: left of each axes, its y tick labels (formatted as the draw will) and
+    y label; below, its x tick labels (plain text, assumed as tall as ``"0"``) and x
+    label; above, its title, its texts (the run labels of :meth:`_Axis.decorate`) and
+    its y offset text (``1e5``, which a title that would overlap is lifted clear of).
+    The figure's texts (the suptitle) go at the top, its legends (``"outside lower
+    center"``) at the bottom. X axes are assumed to have no offset text, and x tick
+    labels to overhang the axes only at the right of the last column.
+
+    The draw is spared work the layout makes redundant: the axis labels are put where
+    it would put them (so it need not lay out every tick label again to find out),
+    the axes make no ticks outside the view (:class:`_InView`), and titles given a
+    ``y`` (``set_title(..., y=1.0)``) stay there instead of being placed again.
+
+    It runs at every draw of a figure that has it (a resized window is laid out
+    again); :func:`save` runs it once and draws without it.
+    """
+
+    _adjust_compatible = True
+    _colorbar_gridspec = False
+
+    def execute(self, fig: Figure) -> None:
+        """Place the axes of ``fig`` and their axis labels.
+
+        Parameters
+        ----------
+        fig : matplotlib.figure.Figure
+            A figure whose visible axes are on one grid (``subplot_mosaic``,
+            ``add_subplot``).
+        """
+        axes = [ax for ax in fig.axes if ax.get_visible() and ax.get_subplotspec() is not None]
+        if not axes:
+            return
+        for ax in axes:
+            _InView.wrap(ax.xaxis)
+            _InView.wrap(ax.yaxis)
+        renderer = _renderer(fig)
+        pt = fig.dpi / 72.0  # pixels per point; all the lengths below are in pixels
+        pad = _LAYOUT_PAD * pt
+        nrows, ncols = _spec(axes[0]).get_gridspec().get_geometry()
+        top = bottom = 0.0
+        for text in fig.texts:
+            if text.get_visible() and text.get_text():
+                if text.get_va() == "top":
+                    text.set_y(1.0 - pad / fig.bbox.height)
+                top = max(top, fig.bbox.height - text.get_window_extent(renderer).y0 + pad)
+        for legend in fig.legends:
+            bottom = max(bottom, legend.get_window_extent(renderer).y1 + pad)
+        above, below = np.zeros(nrows), np.zeros(nrows)
+        x_ticks = {}
+        for ax in axes:
+            rows = _spec(ax).rowspan
+            x_ticks[ax], label = _below(ax, renderer)
+            above[rows.start] = max(above[rows.start], _above(ax, renderer))
+            below[rows.stop - 1] = max(below[rows.stop - 1], x_ticks[ax] + label)
+        # the rows first: the y ticks (so the left margins) depend on the axes' heights
+        for _ in range(2):  # a second time only if a y offset text needs more room
+            _place(fig, axes, (top, bottom, above + pad, below + pad), None)
+            left, needed, y_ticks = np.zeros(ncols), above.copy(), {}
+            for ax in axes:
+                spec = _spec(ax)
+                y_ticks[ax], label, offset = _y_decorations(ax, renderer)
+                left[spec.colspan.start] = max(left[spec.colspan.start], y_ticks[ax] + label)
+                needed[spec.rowspan.start] = max(needed[spec.rowspan.start], offset)
+            if np.all(needed <= above):
+                break
+            above = needed
+        right = np.zeros(ncols)
+        last = [ax for ax in axes if _spec(ax).colspan.stop == ncols]
+        for _ in range(2):  # a second time only if an x tick label overhangs the right
+            _place(fig, axes, None, (0.0, 0.0, left + pad, right + pad))
+            overhang = max(_x_overhang(ax, renderer) for ax in last)
+            if overhang <= right[-1]:
+                break
+            right[-1] = overhang
+        for ax in axes:  # as Axis._update_label_position would
+            box = ax.bbox
+            ax.yaxis.set_label_coords(-(y_ticks[ax] + ax.yaxis.labelpad * pt) / box.width, 0.5)
+            ax.xaxis.set_label_coords(0.5, -(x_ticks[ax] + ax.xaxis.labelpad * pt) / box.height)
+
+
+class _InView(Locator):
+    """The ticks of another locator that are in the view.
+
+    An axis makes a tick (five artists) for each location its locator gives and
+    updates them at each draw, but draws only those in the view; the locators give
+    one or more outside it at each end (a third of them in a convergence figure).
+    """
+
+    def __init__(self, base: Locator):
+        self.base = base
+
+    @classmethod
+    def wrap(cls, axis: Any) -> None:
+        """Wrap the major and minor locators of ``axis`` (once)."""
+        for get, put, flag in (
+            (axis.get_major_locator, axis.set_major_locator, "isDefault_majloc"),
+            (axis.get_minor_locator, axis.set_minor_locator, "isDefault_minloc"),
+        ):
+            locator = get()
+            if not isinstance(locator, (cls, NullLocator)):
+                default = getattr(axis, flag)
+                put(cls(locator))
+                setattr(axis, flag, default)  # units may still replace a default one
+
+    def set_axis(self, axis: Any) -> None:
+        super().set_axis(axis)
+        self.base.set_axis(axis)
+
+    def set_params(self, **kwargs: Any) -> None:
+        self.base.set_params(**kwargs)
+
+    def __call__(self) -> Any:
+        locs = np.asarray(self.base(), dtype=float)
+        return locs[_in_view(self.axis, locs)]
+
+    def tick_values(self, vmin: float, vmax: float) -> Any:
+        return self.base.tick_values(vmin, vmax)
+
+    def nonsingular(self, v0: float, v1: float) -> tuple[float, float]:
+        return self.base.nonsingular(v0, v1)
+
+    def view_limits(self, vmin: float, vmax: float) -> tuple[float, float]:
+        return self.base.view_limits(vmin, vmax)
+
+
+def _in_view(axis: Any, locs: Any) -> Any:
+    """Which tick locations are in the view of ``axis`` (on its scale, with a margin
+    wider than the draw's, so that none it would draw is left out)."""
+    transform = axis.get_transform()
+    with np.errstate(invalid="ignore", divide="ignore"):
+        lo, hi = sorted(transform.transform(np.asarray(axis.get_view_interval(), dtype=float)))
+        at = transform.transform(np.asarray(locs, dtype=float))
+    tol = 1e-6 * (hi - lo)
+    return (at >= lo - tol) & (at <= hi + tol)
+
+
+def _place(fig: Figure, axes: list[Any], rows: Any, columns: Any) -> None:
+    """Set the axes' extents along the rows (from the top) or columns (from the left).
+
+    ``rows``/``columns``: ``(start, end, before, after)`` in pixels, the room at the
+    figure's top (left) and bottom (right) edge outside the grid, and above (left of)
+    and below (right of) the axes of each row (column); ``None`` keeps that direction.
+    """
+    for spacing, vertical in ((rows, True), (columns, False)):
+        if spacing is None:
+            continue
+        start, end, before, after = spacing
+        n = len(before)
+        size = fig.bbox.height if vertical else fig.bbox.width
+        gaps = [after[k] + before[k + 1] for k in range(n - 1)]
+        cell = (size - start - before[0] - end - after[-1] - sum(gaps)) / n
+        if cell <= 0:
+            continue  # too small a figure for its decorations: leave it as it is
+        lo = start + before[0] + np.concatenate([[0.0], np.cumsum(np.add(gaps, cell))])
+        for ax in axes:
+            spec = ax.get_subplotspec()
+            span = spec.rowspan if vertical else spec.colspan
+            a, b = lo[span.start] / size, (lo[span.stop - 1] + cell) / size
+            box = ax.get_position(original=True)
+            if vertical:
+                box = Bbox.from_extents(box.x0, 1.0 - b, box.x1, 1.0 - a)
+            else:
+                box = Bbox.from_extents(a, box.y0, b, box.y1)
+            ax.set_position(box)
+            ax.set_in_layout(True)  # set_position takes it out of layout engines
+
+
+def _renderer(fig: Figure) -> Any:
+    """The renderer the figure will be drawn with: Agg's (which the draw then reuses,
+    with the sizes of the texts measured), or the vector backend's it is printed with,
+    as matplotlib's own layout engines get it."""
+    get = getattr(fig.canvas, "get_renderer", None) or getattr(fig, "_get_renderer", None)
+    if get is not None:
+        return get()
+    from matplotlib.backends.backend_agg import RendererAgg
+
+    return RendererAgg(int(fig.bbox.width), int(fig.bbox.height), fig.dpi)
+
+
+def _text_box(fig: Figure, renderer: Any, s: str, prop: Any, va: str = "baseline") -> Any:
+    """The box (pixels) of the text ``s`` in the font ``prop`` drawn at the origin."""
+    text = Text(0.0, 0.0, s, fontproperties=prop, va=va)
+    text.set_figure(fig)
+    return text.get_window_extent(renderer)
+
+
+def _tick_labels(axis: Any) -> list[tuple[Any, list[tuple[float, str]]]]:
+    """Per tick group (major, minor) of ``axis``, a tick of it and its labelled ticks
+    as the draw will label them (``Axis._update_ticks``): ``(location, label)``."""
+    groups = []
+    for locs, formatter, ticks in (
+        (axis.get_majorticklocs(), axis.get_major_formatter(), axis.majorTicks),
+        (axis.get_minorticklocs(), axis.get_minor_formatter(), axis.minorTicks),
+    ):
+        if len(locs) == 0:
+            continue
+        labels = formatter.format_ticks(locs)
+        inside = _in_view(axis, locs)
+        shown = [(v, s) for v, s, i in zip(locs, labels, inside, strict=True) if s and i]
+        if shown and ticks[0].label1.get_visible():
+            groups.append((ticks[0], shown))
+    return groups
+
+
+def _y_decorations(ax: Any, renderer: Any) -> tuple[float, float, float]:
+    """How far (pixels) the y ticks and their labels, then the y label reach left of
+    ``ax``; how far its y offset text (or a title lifted clear of it) reaches above."""
+    fig = ax.get_figure()
+    pt = fig.dpi / 72.0
+    axis = ax.yaxis
+    ticks = axis.majorTicks[0].get_tick_padding() * pt
+    for tick, shown in _tick_labels(axis):
+        prop = tick.label1.get_fontproperties()
+        widest = max(_text_box(fig, renderer, s, prop).width for _, s in shown)
+        ticks = max(ticks, (tick.get_tick_padding() + tick.get_pad()) * pt + widest)
+    label = 0.0
+    if ax.get_ylabel():
+        label = axis.labelpad * pt + axis.label.get_window_extent(renderer).width
+    above = 0.0
+    offset = axis.get_major_formatter().get_offset()
+    if offset and axis.offsetText.get_visible():
+        box = _text_box(fig, renderer, offset, axis.offsetText.get_fontproperties())
+        above = axis.OFFSETTEXTPAD * pt + box.y1
+        title = ax.title.get_window_extent(renderer) if ax.get_title() else None
+        if title is not None and title.x0 < ax.bbox.x0 + box.x1 and title.y0 < ax.bbox.y1 + above:
+            # as Axes._update_title_position would (for a title whose y was given)
+            lift = ax.bbox.y1 + above - title.y0
+            ax.title.set_y(ax.title.get_position()[1] + lift / ax.bbox.height)
+            above = max(above, title.y1 + lift - ax.bbox.y1)
+    return ticks, label, above
+
+
+def _above(ax: Any, renderer: Any) -> float:
+    """How far (pixels) the title and the texts of ``ax`` reach above it."""
+    top = ax.bbox.y1
+    reach = [
+        text.get_window_extent(renderer).y1 - top
+        for text in (ax.title, *ax.texts)
+        if text.get_visible() and text.get_text()
+    ]
+    return max([0.0, *reach])
+
+
+def _below(ax: Any, renderer: Any) -> tuple[float, float]:
+    """How far (pixels) the x ticks and their labels, then the x label reach below
+    ``ax``."""
+    fig = ax.get_figure()
+    pt = fig.dpi / 72.0
+    tick = ax.xaxis.majorTicks[0]
+    ticks = tick.get_tick_padding() * pt
+    if tick.label1.get_visible():
+        box = _text_box(fig, renderer, "0", tick.label1.get_fontproperties(), va="top")
+        ticks += tick.get_pad() * pt - box.y0
+    label = 0.0
+    if ax.get_xlabel():
+        label = ax.xaxis.labelpad * pt + ax.xaxis.label.get_window_extent(renderer).height
+    return ticks, label
+
+
+def _x_overhang(ax: Any, renderer: Any) -> float:
+    """How far (pixels) the rightmost x tick label reaches right of ``ax``."""
+    shown = [(v, s, tick) for tick, group in _tick_labels(ax.xaxis) for v, s in group]
+    if not shown:
+        return 0.0
+    v, s, tick = max(shown, key=lambda item: item[0])
+    x = ax.transData.transform((v, ax.get_ylim()[0]))[0]
+    box = _text_box(ax.get_figure(), renderer, s, tick.label1.get_fontproperties())
+    return max(0.0, x + 0.5 * box.width - ax.bbox.x1)
 
 
 def _style(ax: Any) -> None:
@@ -567,7 +865,7 @@ def knee_torque(
         hatch = "hmil" if "hmil" in names else (optimized[-1] if optimized else None)
     elif hatch not in analyses:
         raise ConfigError(f"hatch {hatch!r} is not one of the designs: {', '.join(names)}")
-    fig = _figure(7.0, 4.0)
+    fig = _figure(7.0, 4.0, layout=_GridLayout())
     ax = fig.add_subplot()
     _style(ax)
     patches = axis.decorate(ax, label_runs=True)
@@ -633,7 +931,7 @@ def speed_torque(analyses: Mapping[str, Any], leg: str = "left") -> Figure:
     k = _leg_index(leg)
     axis = _common_axis(analyses, "sample")
     stance_label = ("SSP_L", "SSP_R")[k]
-    fig = _figure(7.0, 4.0)
+    fig = _figure(7.0, 4.0, layout=_GridLayout())
     ax = fig.add_subplot()
     _style(ax)
     any_points = False
@@ -773,7 +1071,7 @@ def convergence(
     cost = np.asarray(hist["cost"], dtype=float)
     violation = np.asarray(hist["violation"], dtype=float)
     names = _variable_names(result, xs.shape[1])
-    fig = _figure(7.0, 1.5 * (math.ceil(len(names) / 2) + 1) + 1.0)
+    fig = _figure(7.0, 1.5 * (math.ceil(len(names) / 2) + 1) + 1.0, layout=_GridLayout())
     ax_cost, ax_vars = _cost_axes(fig, len(names), cost_first=True)
     it = np.arange(cost.size)
     color = _design_color(result.strategy, 0)
@@ -785,7 +1083,8 @@ def convergence(
         ax.set_ylabel(_variable_label(name), fontsize=8.5)
         sym, unit = _VARIABLES.get(name, (name, ""))
         value = f"{xs[-1, j]:.3g}" + (unit if unit == "°" else f" {unit}")
-        ax.set_title(f"best {sym} = {value}".rstrip(), fontsize=8.5)
+        # y given: the draw keeps it there (_GridLayout lifts it clear of an offset text)
+        ax.set_title(f"best {sym} = {value}".rstrip(), fontsize=8.5, y=1.0)
     _style(ax_cost)
     objective = "J₃" if result.strategy == "hmil" else "J₂"
     ax_cost.plot(it, cost, color="k", lw=1.5, drawstyle="steps-post", label=f"best {objective}")
@@ -798,7 +1097,7 @@ def convergence(
     _cost_scale(ax_cost, cost)
     ax_cost.set_ylabel(f"best cost {objective}", fontsize=8.5)
     state = "feasible" if result.violation == 0 else f"violation {result.violation:.3g}"
-    ax_cost.set_title(f"final {objective} = {cost[-1]:.5g} ({state})", fontsize=8.5)
+    ax_cost.set_title(f"final {objective} = {cost[-1]:.5g} ({state})", fontsize=8.5, y=1.0)
     _bottom_labels([ax_cost, *ax_vars], "PSO iteration")
     fig.suptitle(
         _STRATEGY_TITLES.get(result.strategy, result.strategy)
@@ -827,7 +1126,7 @@ def _per_sample_convergence(
     if mean_design is not None:
         mean = np.array([getattr(mean_design, n, mean[j]) for j, n in enumerate(names)])
     rep = int(ps.representative)
-    fig = _figure(7.0, 1.5 * (math.ceil(len(names) / 2) + 1) + 1.4)
+    fig = _figure(7.0, 1.5 * (math.ceil(len(names) / 2) + 1) + 1.4, layout=_GridLayout())
     ax_cost, ax_vars = _cost_axes(fig, len(names), cost_first=False)
     color = _design_color("per-sample", 0)
     patches: list[Patch] = []
