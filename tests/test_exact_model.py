@@ -68,6 +68,33 @@ def test_bad_states_name_the_coordinate(model):
         model.point_jacobian("femur", (0, 0, 0), np.zeros(model.dof))
 
 
+def test_standing_still_the_feet_share_the_weight(model):
+    # motionless in double support: the two vertical forces carry the weight (the
+    # minimum-norm split); on one foot, that foot carries it all
+    q = np.zeros(model.dof)
+    tau, w = model.contact_solve(q, q, q, "DSP")
+    assert w[:, 4].sum() == pytest.approx(model.weight, rel=1e-9)
+    assert np.all(w[:, 4] > 0.2 * model.weight)
+    base = [model.coordinate_index(c) for c in model.coordinate_names if c.startswith("pelvis")]
+    assert np.abs(tau[base]).max() < 1e-9 * model.weight
+    tau, w = model.contact_solve(
+        np.stack([q, q]), np.stack([q, q]), np.stack([q, q]), ["SSP_L", "FLIGHT"]
+    )
+    assert w[0, 0, 4] == pytest.approx(model.weight, rel=1e-9) and not w[0, 1].any()
+    assert not w[1].any()  # flight: the residuals stay
+    assert tau[1, model.coordinate_index("pelvis_ty")] == pytest.approx(model.weight, rel=1e-12)
+
+
+def test_bad_contact_input_is_named(model):
+    q = np.zeros(model.dof)
+    with pytest.raises(robowalk.ConfigError, match="phase labels"):
+        model.contact_solve(q, q, q, "SSP")
+    with pytest.raises(robowalk.ConfigError, match="not a body"):
+        model.contact_solve(q, q, q, "DSP", feet=("calcn_l", "heel"))
+    with pytest.raises(robowalk.ConfigError, match="expected"):
+        model.contact_solve(q, q, q, ["DSP", "DSP"])
+
+
 def _edit(tmp_path: Path, source: Path, old: str, new: str, count: int = 2) -> Path:
     text = source.read_text()
     assert old in text

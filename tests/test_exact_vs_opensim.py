@@ -293,6 +293,37 @@ def test_ik_states_with_measured_grf_equal_opensim_solver(name):
         _close(ours[k], rig.solve(gait.q[k], gait.qd[k], gait.qdd[k], loads), 1e-8)
 
 
+def test_contact_solved_from_the_dynamics_zeroes_opensims_base_residuals():
+    # the stance foot's 6-D wrench (both feet's minimum-norm split in double support),
+    # applied in OpenSim's own solver, leaves no residual on the six pelvis coordinates
+    # and the same generalized forces as ours (docs/model.md §16.9)
+    model, gait = _gait2354_walk()
+    rig = Rig(MODELS["gait2354"])
+    base = [model.coordinate_names.index(c) for c in model.coordinate_names if "pelvis" in c]
+    assert len(base) == 6
+    picks = [
+        int(np.flatnonzero(gait.phase == p)[k]) for p in ("SSP_L", "SSP_R", "DSP") for k in (0, 5)
+    ]
+    tau, wrenches = model.contact_solve(
+        gait.q[picks], gait.qd[picks], gait.qdd[picks], gait.phase[picks]
+    )
+    feet = model.sides.feet
+    for row, k in enumerate(picks):
+        origins = model.body_poses(gait.q[k])
+        loads = []
+        for side, foot in enumerate(feet):
+            n, f = wrenches[row, side, :3], wrenches[row, side, 3:]
+            if np.any(f):
+                loads.append((foot, origins[foot][:3, 3], f, n))
+        assert len(loads) == (2 if gait.phase[k] == "DSP" else 1)
+        theirs = rig.solve(gait.q[k], gait.qd[k], gait.qdd[k], loads)
+        scale = 1.0 + np.abs(theirs).max()
+        assert np.abs(theirs[base]).max() < 1e-8 * scale, theirs[base]
+        _close(tau[row], theirs, 1e-8)
+        # the wrenches carry the body weight and more (this is walking, not standing)
+        assert wrenches[row, :, 4].sum() > 0.5 * model.weight
+
+
 def _run_tool(tmp_path: Path, files: list[Path], setup_xml: str, out: str, monkeypatch) -> object:
     for f in files:
         shutil.copy(f, tmp_path)

@@ -259,6 +259,72 @@ class ExactModel(_StateArrays):
         names = self._core.joint_names
         return {name: (out[0, j] if single else out[:, j]) for j, name in enumerate(names)}
 
+    def contact_solve(
+        self,
+        q: ArrayLike,
+        qd: ArrayLike,
+        qdd: ArrayLike,
+        phase: ArrayLike,
+        *,
+        feet: tuple[str, str] | None = None,
+        loads: Sequence[PointLoad] | np.ndarray | None = None,
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """The ground contact solved from the dynamics (docs/model.md §16.9).
+
+        In single support the stance foot carries the full 6-D wrench that zeroes the
+        six base residuals (the generalized forces of the ground joint); in double
+        support the two feet share it by the minimum-norm split; in flight nothing
+        touches the ground.
+
+        Parameters
+        ----------
+        q, qd, qdd : array_like
+            ``(n, dof)`` (or ``(dof,)``) coordinates, speeds and accelerations.
+        phase : array_like
+            ``(n,)`` (or a scalar) gait phase labels: ``"SSP_L"``, ``"SSP_R"``,
+            ``"DSP"``, ``"FLIGHT"`` (as :attr:`robowalk.Gait.phase`).
+        feet : tuple of (str, str), optional
+            The (left, right) bodies that touch the ground; default ``self.sides.feet``
+            (``calcn_l``, ``calcn_r``).
+        loads : sequence of PointLoad or numpy.ndarray, optional
+            Other external loads, as for :meth:`inverse_dynamics`.
+
+        Returns
+        -------
+        tau : numpy.ndarray
+            ``(n, dof)`` generalized forces with the contact applied (the base rows are
+            zero to round-off wherever a foot is down).
+        wrenches : numpy.ndarray
+            ``(n, 2, 6)`` each foot's wrench, left then right: the moment about the
+            foot body's origin (N·m) and the force (N), ground axes; zeros off the
+            ground.
+
+        Raises
+        ------
+        ConfigError
+            For an unknown phase label or body, or a model whose ground joint does not
+            have six coordinates.
+        """
+        (qa, qda, qdda), single = self._states(q, qd, qdd)
+        labels = np.atleast_1d(np.asarray(phase))
+        if labels.shape != (len(qa),):
+            raise ConfigError(f"phase has shape {labels.shape}, expected ({len(qa)},)")
+        bits = {"FLIGHT": 0, "SSP_L": 1, "SSP_R": 2, "DSP": 3}
+        unknown = sorted({str(p) for p in labels} - set(bits))
+        if unknown:
+            raise ConfigError(f"phase labels {unknown}: expected {', '.join(bits)}")
+        left, right = feet if feet is not None else self.sides.feet
+        contact = [bits[str(p)] for p in labels]
+        tau, wrenches = self._core.contact_solve(
+            qa,
+            qda,
+            qdda,
+            (self.body_index(left), self.body_index(right)),
+            contact,
+            self._wrenches(loads, len(qa)),
+        )
+        return (tau[0], wrenches[0]) if single else (tau, wrenches)
+
     def mass_matrix(self, q: ArrayLike) -> np.ndarray:
         """The mass matrix ``M(q)`` (CRBA).
 

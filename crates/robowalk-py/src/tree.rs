@@ -345,6 +345,40 @@ impl Tree {
         array(py, out, &[n, m.joints.len(), 6])
     }
 
+    /// The ground contact solved from the dynamics (docs/model.md §16.9): `contact`
+    /// `(n,)` uint8 per sample says which of `feet` (two body indices) touch the ground
+    /// (1 the first, 2 the second, 3 both, 0 none). Returns `(tau, wrenches)`: the
+    /// generalized forces with the contact applied `(n, dof)` (base rows ≈ 0 where a
+    /// foot is down) and each foot's wrench `(n, 2, 6)` (moment about the foot's origin,
+    /// force; ground axes; zeros off the ground).
+    #[pyo3(signature = (q, qd, qdd, feet, contact, loads=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn contact_solve<'py>(
+        &self,
+        py: Python<'py>,
+        q: PyReadonlyArrayDyn<'py, f64>,
+        qd: PyReadonlyArrayDyn<'py, f64>,
+        qdd: PyReadonlyArrayDyn<'py, f64>,
+        feet: (usize, usize),
+        contact: Vec<u8>,
+        loads: Option<PyReadonlyArrayDyn<'py, f64>>,
+    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
+        let m = &self.inner;
+        let (q, qd, qdd, n) = self.states(&q, &qd, &qdd)?;
+        let loads = self.loads(loads.as_ref(), n)?;
+        let rows = run_detached(py, || {
+            batch::contacts(m, [q, qd, qdd], loads.as_deref(), [feet.0, feet.1], &contact)
+        })?;
+        let (dof, width) = (m.dof(), m.dof() + 12);
+        let mut tau = Vec::with_capacity(n * dof);
+        let mut wrenches = Vec::with_capacity(n * 12);
+        for row in rows.chunks_exact(width) {
+            tau.extend_from_slice(&row[..dof]);
+            wrenches.extend_from_slice(&row[dof..]);
+        }
+        Ok((array(py, tau, &[n, dof])?, array(py, wrenches, &[n, 2, 6])?))
+    }
+
     /// `M(q)` per sample: `(n, dof, dof)`.
     fn mass_matrix<'py>(
         &self,

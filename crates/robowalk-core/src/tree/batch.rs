@@ -167,3 +167,76 @@ pub fn reactions(
     });
     Ok(out)
 }
+
+/// The ground contact solved from the dynamics at every sample (docs/model.md §16.9):
+/// `contact[k]` says which of the two `feet` (body indices) touch the ground at sample
+/// `k` (bit 0 the first, bit 1 the second; 0: none). Returns per sample the generalized
+/// forces with the contact applied (`dof`) and each foot's wrench (`2 × 6`: moment
+/// about the foot's origin, force; ground axes; zeros off the ground): rows of
+/// `dof + 12`.
+pub fn contacts(
+    model: &TreeModel,
+    state: [&[f64]; 3],
+    loads: Option<&[BodyForces]>,
+    feet: [usize; 2],
+    contact: &[u8],
+) -> Result<Vec<f64>> {
+    let [q, qd, qdd] = state;
+    let n = check_trial(model, q, qd, qdd, loads)?;
+    if contact.len() != n {
+        return Err(Error::Gait(format!(
+            "{} contact labels for {n} samples",
+            contact.len()
+        )));
+    }
+    if let Some(&bad) = contact.iter().find(|&&c| c > 3) {
+        return Err(Error::Config(format!(
+            "contact label {bad}: expected 0 (none), 1, 2 or 3 (both feet)"
+        )));
+    }
+    if feet.iter().any(|&f| f >= model.body_count()) || feet[0] == feet[1] {
+        return Err(Error::Config(format!(
+            "feet {feet:?}: expected two different bodies of the {}",
+            model.body_count()
+        )));
+    }
+    let base = super::contact::base_coordinates(model)?;
+    let dof = model.dof();
+    let width = dof + 12;
+    let none = BodyForces::zeros(model.body_count());
+    let rows: Vec<Result<Vec<f64>>> = (0..n)
+        .into_par_iter()
+        .with_min_len(CHUNK)
+        .map_init(
+            || TreeData::new(model),
+            |data, k| {
+                let r = k * dof..(k + 1) * dof;
+                let on: Vec<usize> = (0..2).filter(|&i| contact[k] & (1 << i) != 0).collect();
+                let stance: Vec<usize> = on.iter().map(|&i| feet[i]).collect();
+                let load = loads.map_or(&none, |l| &l[k]);
+                let sol = super::contact::solve_contact(
+                    model,
+                    data,
+                    [&q[r.clone()], &qd[r.clone()], &qdd[r]],
+                    load,
+                    &stance,
+                    &base,
+                )
+                .map_err(|e| Error::Gait(format!("sample {k}: {e}")))?;
+                let mut row = vec![0.0; width];
+                row[..dof].copy_from_slice(&sol.tau);
+                for (&i, w) in on.iter().zip(&sol.wrenches) {
+                    let at = dof + 6 * i;
+                    row[at..at + 3].copy_from_slice(w.n.as_slice());
+                    row[at + 3..at + 6].copy_from_slice(w.f.as_slice());
+                }
+                Ok(row)
+            },
+        )
+        .collect();
+    let mut out = Vec::with_capacity(n * width);
+    for row in rows {
+        out.extend(row?);
+    }
+    Ok(out)
+}

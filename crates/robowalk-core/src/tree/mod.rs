@@ -6,6 +6,7 @@
 
 pub mod ball;
 pub mod batch;
+pub mod contact;
 pub mod crba;
 pub mod data;
 pub mod function;

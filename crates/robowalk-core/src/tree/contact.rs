@@ -1,0 +1,275 @@
+//! The ground contact of the 3D model solved from the dynamics (docs/model.md §16.9).
+//!
+//! With the motion prescribed, RNEA leaves generalized forces on the base (the six
+//! coordinates of the ground joint) that no muscle can supply: the residuals. The
+//! ground supplies them. In single support the stance foot carries a full 6-D wrench
+//! `W` (ground axes, moment about the foot body's origin) chosen so that the residuals
+//! vanish; in double support the two feet's `(W_L, W_R)` is the minimum-norm split:
+//!
+//! ```text
+//! τ(W) = τ₀ + G W,   G[:, c] = τ(q, 0, 0; unit wrench c on the foot) − τ(q, 0, 0; none)
+//! SSP:  G_b W = −τ₀,b               (6 × 6 solve)
+//! DSP:  W = G_bᵀ (G_b G_bᵀ)⁻¹ (−τ₀,b) (6 × 12, minimum norm)
+//! ```
+//!
+//! where `_b` keeps the base rows. `G` is `−Jᵀ` of the foot's spatial velocity (the load
+//! enters RNEA linearly), so the solve needs no Jacobian of its own. The final RNEA with
+//! the contact applied leaves the joint forces (and reactions) consistent with it.
+
+use nalgebra::{DMatrix, DVector};
+
+use super::kinematics::body_pose;
+use super::model::TreeModel;
+use super::rnea::{rnea, BodyForces};
+use super::TreeData;
+use crate::error::{Error, Result};
+use crate::spatial3::{Force, Pose, Vec3};
+
+/// A contact solve's outcome.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ContactSolution {
+    /// Generalized forces with the contact applied (base rows ≈ 0), coordinate order.
+    pub tau: Vec<f64>,
+    /// The wrench on each contact foot (in the order given): ground axes, moment about
+    /// the foot body's origin.
+    pub wrenches: Vec<Force>,
+}
+
+/// The base coordinates: those of the joint between ground and the first body, when it
+/// has six (a CustomJoint with three rotations and three translations, or a FreeJoint).
+pub fn base_coordinates(model: &TreeModel) -> Result<Vec<usize>> {
+    let root = model
+        .nodes
+        .first()
+        .map(|n| n.joint)
+        .ok_or_else(|| Error::Model(format!("model '{}' has no moving body", model.name)))?;
+    let mut coords: Vec<usize> = model
+        .nodes
+        .iter()
+        .filter(|n| n.joint == root)
+        .map(|n| n.coordinate)
+        .collect();
+    coords.sort_unstable();
+    coords.dedup();
+    if coords.len() != 6 {
+        return Err(Error::Model(format!(
+            "model '{}': joint '{}' between ground and the first body has {} coordinates; \
+             the contact solve needs a six-coordinate (floating) base",
+            model.name,
+            model.joints[root],
+            coords.len()
+        )));
+    }
+    Ok(coords)
+}
+
+/// Solves the ground contact at one state: RNEA with `loads`, then the wrench on each of
+/// `feet` (one: single support; two: double support, minimum norm) that zeroes the
+/// generalized forces of `base`, then RNEA again with the contact applied (so `data`
+/// holds the joint forces with it). `feet` empty: RNEA with `loads` alone.
+pub fn solve_contact(
+    model: &TreeModel,
+    data: &mut TreeData,
+    state: [&[f64]; 3],
+    loads: &BodyForces,
+    feet: &[usize],
+    base: &[usize],
+) -> Result<ContactSolution> {
+    let [q, qd, qdd] = state;
+    rnea(model, data, q, qd, qdd, Some(loads));
+    if feet.is_empty() {
+        return Ok(ContactSolution {
+            tau: data.tau.clone(),
+            wrenches: Vec::new(),
+        });
+    }
+    let tau0 = data.tau.clone();
+    let origins: Vec<Vec3> = feet.iter().map(|&f| body_pose(model, data, f).p).collect();
+    let g = wrench_map(model, data, q, feet, &origins);
+    let wrench = base_solve(&g, &tau0, base, feet.len())?;
+    let mut applied = loads.clone();
+    let wrenches: Vec<Force> = (0..feet.len())
+        .map(|k| {
+            let w = &wrench[6 * k..6 * k + 6];
+            Force::new(Vec3::new(w[0], w[1], w[2]), Vec3::new(w[3], w[4], w[5]))
+        })
+        .collect();
+    for ((&foot, origin), w) in feet.iter().zip(&origins).zip(&wrenches) {
+        let at_ground_origin = Pose::translation(*origin).force_to_parent(w);
+        applied.per_body[foot] += at_ground_origin;
+    }
+    rnea(model, data, q, qd, qdd, Some(&applied));
+    Ok(ContactSolution {
+        tau: data.tau.clone(),
+        wrenches,
+    })
+}
+
+/// `G` (`dof × 6·feet`, column-major as nalgebra stores it): the generalized forces of a
+/// unit wrench component (moment x, y, z, force x, y, z about the foot's origin, ground
+/// axes) on each foot, from a motionless state (the part of RNEA linear in the loads).
+fn wrench_map(
+    model: &TreeModel,
+    data: &mut TreeData,
+    q: &[f64],
+    feet: &[usize],
+    origins: &[Vec3],
+) -> DMatrix<f64> {
+    let dof = model.dof();
+    let zeros = vec![0.0; dof];
+    let mut loads = BodyForces::zeros(model.body_count());
+    rnea(model, data, q, &zeros, &zeros, Some(&loads));
+    let still = data.tau.clone();
+    let mut g = DMatrix::zeros(dof, 6 * feet.len());
+    for (k, (&foot, origin)) in feet.iter().zip(origins).enumerate() {
+        for c in 0..6 {
+            let mut w = [0.0; 6];
+            w[c] = 1.0;
+            let unit = Force::new(Vec3::new(w[0], w[1], w[2]), Vec3::new(w[3], w[4], w[5]));
+            loads.per_body[foot] = Pose::translation(*origin).force_to_parent(&unit);
+            rnea(model, data, q, &zeros, &zeros, Some(&loads));
+            for (r, (t, s)) in data.tau.iter().zip(&still).enumerate() {
+                g[(r, 6 * k + c)] = t - s;
+            }
+        }
+        loads.per_body[foot] = Force::ZERO;
+    }
+    g
+}
+
+/// The contact wrenches that zero the base rows of `tau0 + G W` (SSP: the unique
+/// solution; DSP: the minimum-norm one).
+fn base_solve(g: &DMatrix<f64>, tau0: &[f64], base: &[usize], feet: usize) -> Result<Vec<f64>> {
+    let a = DMatrix::from_fn(base.len(), 6 * feet, |r, c| g[(base[r], c)]);
+    let b = DVector::from_iterator(base.len(), base.iter().map(|&r| -tau0[r]));
+    let singular = || {
+        Error::Singular(
+            "the stance foot's wrench cannot balance the base residuals (the foot's \
+             Jacobian on the base is singular)"
+                .into(),
+        )
+    };
+    let w = if feet == 1 {
+        a.lu().solve(&b).ok_or_else(singular)?
+    } else {
+        let at = a.transpose();
+        let lambda = (&a * &at).lu().solve(&b).ok_or_else(singular)?;
+        at * lambda
+    };
+    if w.iter().any(|v| !v.is_finite()) {
+        return Err(singular());
+    }
+    Ok(w.iter().copied().collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::test_models::trees::gait2392;
+    use crate::tree::kinematics::{center_of_mass, update_kinematics};
+
+    fn state(model: &TreeModel, seed: u64) -> [Vec<f64>; 3] {
+        let mut x = seed as f64;
+        let mut next = || {
+            x = (x * 1.618_033_988_749 + 0.31).fract();
+            x - 0.5
+        };
+        let q: Vec<f64> = (0..model.dof()).map(|_| 0.6 * next()).collect();
+        let qd: Vec<f64> = (0..model.dof()).map(|_| 2.0 * next()).collect();
+        let qdd: Vec<f64> = (0..model.dof()).map(|_| 5.0 * next()).collect();
+        [q, qd, qdd]
+    }
+
+    /// gait2392, its base coordinates and its heels (left, right).
+    fn gait2392_with_feet() -> (TreeModel, Vec<usize>, [usize; 2]) {
+        let model = TreeModel::new(&gait2392()).unwrap();
+        let base = base_coordinates(&model).unwrap();
+        let feet = ["calcn_l", "calcn_r"].map(|b| model.body_index(b).unwrap());
+        (model, base, feet)
+    }
+
+    #[test]
+    fn the_contact_zeroes_the_base_and_obeys_newtons_law() {
+        let (model, base, feet) = gait2392_with_feet();
+        let mut data = TreeData::new(&model);
+        for seed in 1..6 {
+            let [q, qd, qdd] = state(&model, seed);
+            let loads = BodyForces::zeros(model.body_count());
+            for stance in [&feet[..1], &feet[1..], &feet[..]] {
+                let sol = solve_contact(&model, &mut data, [&q, &qd, &qdd], &loads, stance, &base).unwrap();
+                let scale = sol.tau.iter().fold(1.0f64, |m, t| m.max(t.abs()));
+                for &b in &base {
+                    assert!(sol.tau[b].abs() < 1e-9 * scale, "base row {b}: {}", sol.tau[b]);
+                }
+                // Newton: the contact forces are the whole body's m (a_com − g)
+                update_kinematics(&model, &mut data, &q, &qd, &qdd);
+                let [_, _, acc] = center_of_mass(&model, &data);
+                let need = (acc - model.gravity) * model.total_mass();
+                let got = sol.wrenches.iter().fold(Vec3::zeros(), |s, w| s + w.f);
+                assert!(
+                    (got - need).norm() < 1e-8 * need.norm().max(1.0),
+                    "{got} vs {need}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn double_support_is_the_minimum_norm_split() {
+        let (model, base, feet) = gait2392_with_feet();
+        let mut data = TreeData::new(&model);
+        let [q, qd, qdd] = state(&model, 7);
+        let loads = BodyForces::zeros(model.body_count());
+        let sol = solve_contact(&model, &mut data, [&q, &qd, &qdd], &loads, &feet, &base).unwrap();
+        // W = Aᵀ λ: orthogonal to the null space of A = G_b (a move along a null
+        // direction keeps the base balanced and would only lengthen W).
+        rnea(&model, &mut data, &q, &qd, &qdd, Some(&loads));
+        let origins: Vec<Vec3> = feet.iter().map(|&f| body_pose(&model, &data, f).p).collect();
+        let g = wrench_map(&model, &mut data, &q, &feet, &origins);
+        let a = DMatrix::from_fn(6, 12, |r, c| g[(base[r], c)]);
+        let w = DVector::from_iterator(
+            12,
+            sol.wrenches
+                .iter()
+                .flat_map(|f| f.n.iter().chain(f.f.iter()).copied().collect::<Vec<_>>()),
+        );
+        // the null space of A: the eigenvectors of AᵀA (12 × 12) beyond A's rank 6
+        let eig = nalgebra::SymmetricEigen::new(a.transpose() * &a);
+        let top = eig.eigenvalues.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let mut nulls = 0;
+        for (k, lambda) in eig.eigenvalues.iter().enumerate() {
+            if lambda.abs() < 1e-12 * top {
+                let null = eig.eigenvectors.column(k);
+                assert!(
+                    null.dot(&w).abs() < 1e-9 * w.norm(),
+                    "null direction {k}: {}",
+                    null.dot(&w)
+                );
+                nulls += 1;
+            }
+        }
+        assert_eq!(nulls, 6);
+    }
+
+    #[test]
+    fn a_model_without_a_floating_base_is_refused() {
+        let mut spec = gait2392();
+        // the pelvis's translations removed: three coordinates left on the ground joint
+        spec.coordinates.drain(3..6);
+        for joint in &mut spec.joints {
+            for axis in &mut joint.axes {
+                match axis.coordinate {
+                    Some(c) if (3..6).contains(&c) => {
+                        axis.coordinate = None;
+                        axis.function = crate::tree::Function::Constant(0.0);
+                    }
+                    Some(c) if c >= 6 => axis.coordinate = Some(c - 3),
+                    _ => {}
+                }
+            }
+        }
+        let model = TreeModel::new(&spec).unwrap();
+        let err = base_coordinates(&model).unwrap_err().to_string();
+        assert!(err.contains("has 3 coordinates"), "{err}");
+    }
+}
