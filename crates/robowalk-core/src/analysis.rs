@@ -2,6 +2,7 @@
 //! speeds, torques and forces, and the user's response with and without the robot.
 //! Samples the robot cannot reach are NaN in every "with robot" series.
 
+use crate::augmented::TreeUser;
 use crate::augmented::{
     device_sample, fast_response, slow_response, DeviceSample, Precompute, ResponseLayout, LEFT, RIGHT,
 };
@@ -12,6 +13,7 @@ use crate::human::{Data, HumanModel};
 use crate::robot::dynamics::rail_forces;
 use crate::robot::{Design, LegGeometry};
 use crate::strategy::window_samples;
+use crate::tree::TreeData;
 
 /// One robot leg's series (one entry per window sample).
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -81,6 +83,30 @@ pub struct Analysis {
     pub evaluation: Evaluation,
 }
 
+/// The model and states the slow path runs on: the planar user's or a 3D user's.
+#[derive(Clone, Copy)]
+pub enum SlowPath<'a> {
+    /// The planar model.
+    Planar(&'a HumanModel, &'a States<'a>),
+    /// A 3D user ([`TreeUser`]).
+    Tree(&'a TreeUser, &'a States<'a>),
+}
+
+/// The slow path's work buffers.
+enum SlowData {
+    Planar(Data),
+    Tree(TreeData),
+}
+
+impl SlowPath<'_> {
+    fn data(self) -> SlowData {
+        match self {
+            SlowPath::Planar(model, _) => SlowData::Planar(Data::new(model)),
+            SlowPath::Tree(user, _) => SlowData::Tree(TreeData::new(&user.model)),
+        }
+    }
+}
+
 /// Analyzes `design` on the window `window` of `pre`. With `slow = Some((model,
 /// states))` the user's response comes from the full RNEA (the slow path) instead of
 /// the precomputed linear map.
@@ -89,13 +115,14 @@ pub fn analyze(
     window: &[usize],
     design: &Design,
     spec: &CostSpec,
-    slow: Option<(&HumanModel, &States<'_>)>,
+    slow: Option<SlowPath<'_>>,
 ) -> Result<Analysis> {
     design.validate()?;
+    pre.check_offsets(design.has_offsets())?;
     spec.validate()?;
     let samples = window_samples(pre, window)?;
     let geom = LegGeometry::new(design, &pre.settings.device);
-    let mut data = slow.map(|(model, _)| Data::new(model));
+    let mut data = slow.map(SlowPath::data);
     let n_out = pre.layout.len();
     let mut out = Analysis {
         samples: window.to_vec(),
@@ -135,8 +162,11 @@ pub fn analyze(
                 }
                 out.seat_force.push([loads.seat.x, loads.seat.y]);
                 let y = match (slow, data.as_mut()) {
-                    (Some((model, states)), Some(data)) => {
+                    (Some(SlowPath::Planar(model, states)), Some(SlowData::Planar(data))) => {
                         slow_response(model, data, states, pre, ctx, &loads)?
+                    }
+                    (Some(SlowPath::Tree(user, states)), Some(SlowData::Tree(data))) => {
+                        user.slow_response(data, states, ctx, &loads)?
                     }
                     _ => fast_response(ctx, &loads),
                 };

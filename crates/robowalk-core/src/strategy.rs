@@ -149,6 +149,7 @@ pub fn run(
             bounds.dim()
         )));
     }
+    pre.check_offsets(bounds.dim() == 7)?;
     let samples = window_samples(pre, window)?;
     match strategy {
         Strategy::PerSample {

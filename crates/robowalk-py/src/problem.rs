@@ -5,17 +5,19 @@ use numpy::{PyReadonlyArrayDyn, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use rayon::prelude::*;
-use robowalk_core::analysis::{analyze, Analysis, LegSeries};
+use robowalk_core::analysis::{analyze, Analysis, LegSeries, SlowPath};
 use robowalk_core::augmented::{
-    Attachment, AugmentedSettings, Phase, Precompute, ResponseLayout, LEFT, RIGHT,
+    Attachment, AugmentedSettings, Phase, Precompute, ResponseLayout, TreeAttachment, TreeUser, LEFT, RIGHT,
 };
 use robowalk_core::cost::{CostSpec, Evaluation, Objective};
 use robowalk_core::cost_batch::evaluate_many;
+use robowalk_core::human::batch::States;
 use robowalk_core::population::{self, Aggregate, Subject};
 use robowalk_core::pso::{Bounds, Progress, PsoSettings, StopReason, Topology};
 use robowalk_core::robot::{Design, LegGeometry};
 use robowalk_core::simd::LANES;
 use robowalk_core::spatial::Vec2;
+use robowalk_core::spatial3::Vec3;
 use robowalk_core::strategy::{self, window_samples, Strategy, StrategyResult};
 use robowalk_core::Error;
 
@@ -23,18 +25,53 @@ use crate::convert::{
     array, config_error, dict_struct, expect_shape, flat, read_dict, run_detached, set, to_py_err,
 };
 use crate::model::{loads_of, states, Model};
+use crate::tree::Tree;
 
 /// The augmented model of one gait: everything per sample that no design changes.
 #[pyclass(module = "robowalk._core", frozen)]
 pub struct Problem {
     pre: Precompute,
-    model: Py<Model>,
+    user: User,
     q: Vec<f64>,
     qd: Vec<f64>,
     qdd: Vec<f64>,
 }
 
 type Pair<T> = (T, T);
+
+/// The user the problem was built on: the planar model, or a 3D one (docs/model.md §16.10).
+enum User {
+    Planar(Py<Model>),
+    Tree(Box<TreeUser>),
+}
+
+dict_struct! {
+    /// Where the device attaches to a 3D user (`Problem.for_tree(attachment=...)`): body,
+    /// coordinate and joint indices of the tree, points in the body frames.
+    struct TreeAttachmentDict ("attachment field", Error::Config) {
+        pelvis: usize,
+        feet: Pair<usize>,
+        contacts: Pair<usize>,
+        knees: Pair<usize>,
+        knee_joints: Pair<usize>,
+        o_local: [f64; 3],
+        e_local: Pair<[f64; 3]>,
+    }
+}
+
+impl From<TreeAttachmentDict> for TreeAttachment {
+    fn from(d: TreeAttachmentDict) -> TreeAttachment {
+        TreeAttachment {
+            pelvis: d.pelvis,
+            feet: d.feet.into(),
+            contacts: d.contacts.into(),
+            knees: d.knees.into(),
+            knee_joints: d.knee_joints.into(),
+            o_local: Vec3::from(d.o_local),
+            e_local: [Vec3::from(d.e_local.0), Vec3::from(d.e_local.1)],
+        }
+    }
+}
 
 dict_struct! {
     /// Where the device attaches (`Problem(attachment=...)`): body and coordinate indices.
@@ -562,7 +599,61 @@ impl Problem {
             q: s.q.to_vec(),
             qd: s.qd.to_vec(),
             qdd: s.qdd.to_vec(),
-            model,
+            user: User::Planar(model),
+        })
+    }
+
+    /// The problem on a 3D user (docs/model.md §16.10): `tree` a `_core.Tree`, the states
+    /// `(n, dof)` in its coordinates, `attachment` a [`TreeAttachmentDict`]; the contact
+    /// comes from the dynamics (`settings["contact"]` must be absent or `"dynamics"`).
+    #[staticmethod]
+    #[pyo3(signature = (tree, q, qd, qdd, phase, attachment, settings=None))]
+    #[allow(clippy::too_many_arguments)]
+    fn for_tree(
+        py: Python<'_>,
+        tree: PyRef<'_, Tree>,
+        q: PyReadonlyArrayDyn<'_, f64>,
+        qd: PyReadonlyArrayDyn<'_, f64>,
+        qdd: PyReadonlyArrayDyn<'_, f64>,
+        phase: Vec<u8>,
+        attachment: TreeAttachmentDict,
+        settings: Option<DeviceDict>,
+    ) -> PyResult<Self> {
+        let model = tree.inner.clone();
+        let dof = Some(model.dof());
+        for (a, name) in [(&q, "q"), (&qd, "qd"), (&qdd, "qdd")] {
+            expect_shape(a, name, &[Some(phase.len()), dof])?;
+        }
+        let (qs, qds, qdds) = (flat(&q, "q")?, flat(&qd, "qd")?, flat(&qdd, "qdd")?);
+        let phase = phase
+            .into_iter()
+            .map(Phase::from_code)
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(to_py_err)?;
+        let settings = match settings {
+            Some(d) => d.settings()?,
+            None => AugmentedSettings::default(),
+        };
+        let (user, pre) = run_detached(py, || {
+            robowalk_core::tree::batch::check_states(&model, "q", qs)?;
+            robowalk_core::tree::batch::check_states(&model, "qd", qds)?;
+            robowalk_core::tree::batch::check_states(&model, "qdd", qdds)?;
+            let user = TreeUser::new(model, attachment.into())?;
+            let states = States {
+                q: qs,
+                qd: qds,
+                qdd: qdds,
+                n: phase.len(),
+            };
+            let pre = user.precompute(&states, &phase, settings)?;
+            Ok((user, pre))
+        })?;
+        Ok(Problem {
+            pre,
+            q: qs.to_vec(),
+            qd: qds.to_vec(),
+            qdd: qdds.to_vec(),
+            user: User::Tree(Box::new(user)),
         })
     }
 
@@ -614,10 +705,17 @@ impl Problem {
     ) -> PyResult<Bound<'py, PyDict>> {
         let design = design_of(&design)?;
         let spec = cost_spec(spec)?;
-        let model = &self.model.get().inner;
-        let states = robowalk_core::human::batch::States::new(model, &self.q, &self.qd, &self.qdd)
-            .map_err(to_py_err)?;
-        let slow_ctx = slow.then_some((model, &states));
+        let n = self.pre.samples.len();
+        let states = States {
+            q: &self.q,
+            qd: &self.qd,
+            qdd: &self.qdd,
+            n,
+        };
+        let slow_ctx = slow.then_some(match &self.user {
+            User::Planar(model) => SlowPath::Planar(&model.get().inner, &states),
+            User::Tree(user) => SlowPath::Tree(user, &states),
+        });
         let a = run_detached(py, || analyze(&self.pre, &window, &design, &spec, slow_ctx))?;
         analysis_dict(py, a, &LegGeometry::new(&design, &self.pre.settings.device))
     }
@@ -641,6 +739,7 @@ impl Problem {
             )));
         }
         let spec = cost_spec(spec)?;
+        self.pre.check_offsets(dim == 7).map_err(to_py_err)?;
         let parsed = flat_designs
             .chunks_exact(dim.max(1))
             .map(design_of)

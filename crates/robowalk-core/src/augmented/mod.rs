@@ -23,14 +23,17 @@
 //! * [`phase`]: the gait phases and the per-leg constants;
 //! * [`precompute`]: the per-sample, design-free part ([`Precompute`], `y₀` and `M`);
 //! * [`response`]: the human's response, by the fast and the slow path;
-//! * [`device`]: the device at one sample of a design, and its loads on the user.
+//! * [`device`]: the device at one sample of a design, and its loads on the user;
+//! * [`tree_user`]: the same [`Precompute`] and slow path for a 3D user (docs/model.md §16.10).
 
 pub mod device;
 pub mod phase;
 pub mod precompute;
 pub mod response;
+pub mod tree_user;
 
 pub use device::{device_sample, DeviceSample, LegState, RobotLoads};
 pub use phase::{Phase, LEFT, N_INPUT, RIGHT};
 pub use precompute::{Attachment, AugmentedSettings, Contact, Precompute, ResponseLayout, SampleContext};
 pub use response::{fast_knee_torques, fast_response, human_response, measured_response, slow_response};
+pub use tree_user::{TreeAttachment, TreeUser};

@@ -185,6 +185,9 @@ pub struct Precompute {
     pub gravity: Vec2,
     /// The user's weight (N).
     pub weight: f64,
+    /// Whether the user is a 3D model ([`super::tree_user`]): the planar frames are then
+    /// the anchors O and E, and designs that move them are refused.
+    pub tree_user: bool,
 }
 
 impl Precompute {
@@ -239,7 +242,21 @@ impl Precompute {
             layout,
             gravity: model.gravity,
             weight: model.weight(),
+            tree_user: false,
         })
+    }
+
+    /// Refuses designs that move O or E (`offsets`) on a 3D user: the offsets are
+    /// defined in the planar model's body frames (docs/model.md §12, §16.10).
+    pub fn check_offsets(&self, offsets: bool) -> Result<()> {
+        if offsets && self.tree_user {
+            return Err(Error::Config(
+                "the attachment offsets (o_dx, o_dy, e_dx) are design variables of the planar \
+                 model only; a 3D user takes the four-variable design (L, r, R, θopt)"
+                    .into(),
+            ));
+        }
+        Ok(())
     }
 
     /// The seat's vertical support target in single support, `p W` (N).

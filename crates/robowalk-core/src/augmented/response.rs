@@ -209,7 +209,7 @@ mod tests {
     use crate::error::Error;
     use crate::human::batch::inverse_dynamics;
     use crate::robot::{Design, DeviceSettings, LegGeometry};
-    use crate::test_models::{quarters, Trial};
+    use crate::test_models::{assert_fast_equals_slow, quarters, spread_design, Trial};
 
     fn settings(contact: Contact) -> AugmentedSettings {
         AugmentedSettings {
@@ -233,51 +233,10 @@ mod tests {
         let (model, states) = (&trial.model, trial.states());
         let pre = trial.precompute(settings(contact));
         let mut data = Data::new(model);
-        let mut checked = 0;
-        for i in 0..30 {
-            let f = |k: usize| ((i * 7 + k * 13) % 17) as f64 / 17.0;
-            let mut design = Design::new(
-                0.45 + 0.2 * f(1),
-                0.45 + 0.3 * f(2),
-                0.15 + 0.4 * f(3),
-                (10.0 + 40.0 * f(4)).to_radians(),
-            );
-            if i % 2 == 1 {
-                design.o_offset = Vec2::new(0.1 * (f(5) - 0.5), 0.1 * (f(6) - 0.5));
-                design.e_offset = 0.1 * f(7);
-            }
-            let geom = LegGeometry::new(&design, &pre.settings.device);
-            for ctx in &pre.samples {
-                let DeviceSample::Reached { loads, .. } = device_sample(
-                    ctx,
-                    &geom,
-                    &design,
-                    &pre.attach,
-                    pre.gravity,
-                    pre.support_target(),
-                ) else {
-                    continue;
-                };
-                let fast = fast_response(ctx, &loads);
-                let slow = slow_response(model, &mut data, &states, &pre, ctx, &loads).unwrap();
-                let scale = slow.iter().fold(1.0f64, |m, v| m.max(v.abs()));
-                for (a, b) in fast.iter().zip(&slow) {
-                    assert!(
-                        (a - b).abs() < 1e-9 * scale,
-                        "sample {}: fast {a} vs slow {b}",
-                        ctx.index
-                    );
-                }
-                let knees = fast_knee_torques(ctx, &loads, !design.has_offsets());
-                let folded = fast_knee_torques(ctx, &loads, false);
-                assert!((knees[0] - folded[0]).abs() + (knees[1] - folded[1]).abs() < 1e-9 * scale);
-                for leg in [LEFT, RIGHT] {
-                    let r = pre.layout.torque(pre.attach.knees[leg]).unwrap();
-                    assert!((knees[leg] - slow[r]).abs() < 1e-9 * scale);
-                }
-                checked += 1;
-            }
-        }
+        let designs = (0..30).map(|i| spread_design(i, true));
+        let checked = assert_fast_equals_slow(&pre, designs, |ctx, loads| {
+            slow_response(model, &mut data, &states, &pre, ctx, loads).unwrap()
+        });
         assert!(checked > 500, "only {checked} reachable samples checked");
     }
 

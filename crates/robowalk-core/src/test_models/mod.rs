@@ -362,3 +362,66 @@ impl Trial {
 pub fn precompute(phase: Vec<Phase>) -> Precompute {
     Trial::synthetic(phase).precompute(AugmentedSettings::default())
 }
+
+/// The `i`-th design of a fixed spread over the box (L 0.45–0.65 m, r 0.45–0.75 m, R
+/// 0.15–0.55 m, θopt 10–50°); with `offsets`, every other one also moves O and E.
+pub fn spread_design(i: usize, offsets: bool) -> crate::robot::Design {
+    let f = |k: usize| ((i * 7 + k * 13) % 17) as f64 / 17.0;
+    let mut design = crate::robot::Design::new(
+        0.45 + 0.2 * f(1),
+        0.45 + 0.3 * f(2),
+        0.15 + 0.4 * f(3),
+        (10.0 + 40.0 * f(4)).to_radians(),
+    );
+    if offsets && i % 2 == 1 {
+        design.o_offset = Vec2::new(0.1 * (f(5) - 0.5), 0.1 * (f(6) - 0.5));
+        design.e_offset = 0.1 * f(7);
+    }
+    design
+}
+
+/// Holds the fast path `y₀ + M w` (and the cost's knee torques) equal to `slow` at every
+/// sample of `pre` each design reaches, to 1e-9 of the response's scale; returns how
+/// many samples were checked.
+pub fn assert_fast_equals_slow(
+    pre: &Precompute,
+    designs: impl IntoIterator<Item = crate::robot::Design>,
+    mut slow: impl FnMut(&crate::augmented::SampleContext, &crate::augmented::RobotLoads) -> Vec<f64>,
+) -> usize {
+    use crate::augmented::{device_sample, fast_knee_torques, fast_response, DeviceSample};
+    let mut checked = 0;
+    for design in designs {
+        let geom = crate::robot::LegGeometry::new(&design, &pre.settings.device);
+        for ctx in &pre.samples {
+            let DeviceSample::Reached { loads, .. } = device_sample(
+                ctx,
+                &geom,
+                &design,
+                &pre.attach,
+                pre.gravity,
+                pre.support_target(),
+            ) else {
+                continue;
+            };
+            let fast = fast_response(ctx, &loads);
+            let slow = slow(ctx, &loads);
+            let scale = slow.iter().fold(1.0f64, |m, v| m.max(v.abs()));
+            for (a, b) in fast.iter().zip(&slow) {
+                assert!(
+                    (a - b).abs() < 1e-9 * scale,
+                    "sample {}: fast {a} vs slow {b}",
+                    ctx.index
+                );
+            }
+            let knees = fast_knee_torques(ctx, &loads, !design.has_offsets());
+            let folded = fast_knee_torques(ctx, &loads, false);
+            assert!((knees[0] - folded[0]).abs() + (knees[1] - folded[1]).abs() < 1e-9 * scale);
+            for leg in [LEFT, RIGHT] {
+                let r = pre.layout.torque(pre.attach.knees[leg]).unwrap();
+                assert!((knees[leg] - slow[r]).abs() < 1e-9 * scale);
+            }
+            checked += 1;
+        }
+    }
+    checked
+}

@@ -7,7 +7,7 @@
 //! vanish; in double support the two feet's `(W_L, W_R)` is the minimum-norm split:
 //!
 //! ```text
-//! τ(W) = τ₀ + G W,   G[:, c] = τ(q, 0, 0; unit wrench c on the foot) − τ(q, 0, 0; none)
+//! τ(W) = τ₀ + G W,   G[:, c] = τ(q, 0, 0; unit wrench c on the foot; no gravity)
 //! SSP:  G_b W = −τ₀,b               (6 × 6 solve)
 //! DSP:  W = G_bᵀ (G_b G_bᵀ)⁻¹ (−τ₀,b) (6 × 12, minimum norm)
 //! ```
@@ -20,7 +20,7 @@ use nalgebra::{DMatrix, DVector};
 
 use super::kinematics::body_pose;
 use super::model::TreeModel;
-use super::rnea::{rnea, BodyForces};
+use super::rnea::{rnea_in_field, BodyForces};
 use super::TreeData;
 use crate::error::{Error, Result};
 use crate::spatial3::{Force, Pose, Vec3};
@@ -75,8 +75,22 @@ pub fn solve_contact(
     feet: &[usize],
     base: &[usize],
 ) -> Result<ContactSolution> {
+    solve_contact_in_field(model, data, state, -model.gravity, loads, feet, base)
+}
+
+/// [`solve_contact`] with the ground accelerating at `a_ground` (zero with a
+/// motionless state: the contact's share of the loads alone, the part linear in them).
+pub fn solve_contact_in_field(
+    model: &TreeModel,
+    data: &mut TreeData,
+    state: [&[f64]; 3],
+    a_ground: Vec3,
+    loads: &BodyForces,
+    feet: &[usize],
+    base: &[usize],
+) -> Result<ContactSolution> {
     let [q, qd, qdd] = state;
-    rnea(model, data, q, qd, qdd, Some(loads));
+    rnea_in_field(model, data, state, a_ground, Some(loads));
     if feet.is_empty() {
         return Ok(ContactSolution {
             tau: data.tau.clone(),
@@ -98,7 +112,7 @@ pub fn solve_contact(
         let at_ground_origin = Pose::translation(*origin).force_to_parent(w);
         applied.per_body[foot] += at_ground_origin;
     }
-    rnea(model, data, q, qd, qdd, Some(&applied));
+    rnea_in_field(model, data, [q, qd, qdd], a_ground, Some(&applied));
     Ok(ContactSolution {
         tau: data.tau.clone(),
         wrenches,
@@ -118,8 +132,7 @@ fn wrench_map(
     let dof = model.dof();
     let zeros = vec![0.0; dof];
     let mut loads = BodyForces::zeros(model.body_count());
-    rnea(model, data, q, &zeros, &zeros, Some(&loads));
-    let still = data.tau.clone();
+    let still_state = [q, &zeros[..], &zeros[..]];
     let mut g = DMatrix::zeros(dof, 6 * feet.len());
     for (k, (&foot, origin)) in feet.iter().zip(origins).enumerate() {
         for c in 0..6 {
@@ -127,9 +140,9 @@ fn wrench_map(
             w[c] = 1.0;
             let unit = Force::new(Vec3::new(w[0], w[1], w[2]), Vec3::new(w[3], w[4], w[5]));
             loads.per_body[foot] = Pose::translation(*origin).force_to_parent(&unit);
-            rnea(model, data, q, &zeros, &zeros, Some(&loads));
-            for (r, (t, s)) in data.tau.iter().zip(&still).enumerate() {
-                g[(r, 6 * k + c)] = t - s;
+            rnea_in_field(model, data, still_state, Vec3::zeros(), Some(&loads));
+            for (r, t) in data.tau.iter().enumerate() {
+                g[(r, 6 * k + c)] = *t;
             }
         }
         loads.per_body[foot] = Force::ZERO;
@@ -167,6 +180,7 @@ mod tests {
     use super::*;
     use crate::test_models::trees::gait2392;
     use crate::tree::kinematics::{center_of_mass, update_kinematics};
+    use crate::tree::rnea::rnea;
 
     fn state(model: &TreeModel, seed: u64) -> [Vec<f64>; 3] {
         let mut x = seed as f64;

@@ -35,8 +35,21 @@ pub fn rnea(
     qdd: &[f64],
     fext: Option<&BodyForces>,
 ) {
+    rnea_in_field(model, data, [q, qd, qdd], -model.gravity, fext);
+}
+
+/// [`rnea`] with the ground accelerating at `a_ground` instead of `−g` (zero: no
+/// gravity; with `q̇ = q̈ = 0` the result is then the part linear in the loads).
+pub fn rnea_in_field(
+    model: &TreeModel,
+    data: &mut TreeData,
+    state: [&[f64]; 3],
+    a_ground: crate::spatial3::Vec3,
+    fext: Option<&BodyForces>,
+) {
+    let [q, qd, qdd] = state;
     let poses = fext.is_some() || model.needs_poses;
-    sweep(model, data, [q, qd, qdd], -model.gravity, poses);
+    sweep(model, data, [q, qd, qdd], a_ground, poses);
     for (i, node) in model.nodes.iter().enumerate() {
         data.f[i] = if node.massless {
             Force::ZERO
