@@ -194,6 +194,19 @@ class Problem:
         settings: Mapping[str, float | str] | None = None,
         loads: _Array | None = None,
     ) -> Problem: ...
+    @staticmethod
+    def for_tree(
+        tree: Tree,
+        q: _Array,
+        qd: _Array,
+        qdd: _Array,
+        phase: Sequence[int],
+        attachment: Mapping[str, Any],
+        settings: Mapping[str, float | str] | None = None,
+    ) -> Problem:
+        """The problem on a 3D user: ``attachment`` with ``pelvis``, ``feet`` (E's bodies),
+        ``contacts`` (the bodies on the ground), ``knees``, ``knee_joints``, ``o_local``
+        and ``e_local`` (3-vectors); the contact comes from the dynamics."""
     @property
     def n_samples(self) -> int: ...
     @property

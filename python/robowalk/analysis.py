@@ -685,8 +685,7 @@ def _from_core(
     theta2 = stack("theta2")
     phase = aug.gait.phase[idx]
     feasible = _feasible_samples(np.asarray(raw["reachable"]), motor, theta2, phase)
-    poses = aug.model.body_poses(aug.gait.q[idx])
-    ankles = np.stack([poses[f][:, :2] for f in aug.model.sides.feet], axis=1)
+    ankles = aug.contact_origins(idx)
     return Analysis(
         design=design,
         p=aug.p,

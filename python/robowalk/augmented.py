@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from typing import Any
+from typing import TYPE_CHECKING, Any, cast
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -19,8 +19,11 @@ from robowalk import _core
 from robowalk._arrays import read_only
 from robowalk.design import Attachment, Design, Device
 from robowalk.errors import ConfigError, InfeasibleDesignError, real_array, real_number
-from robowalk.gait import Gait
+from robowalk.gait import Gait, is_exact
 from robowalk.model import HumanModel
+
+if TYPE_CHECKING:
+    from robowalk.exact_model import ExactModel
 
 __all__ = ["CONTACTS", "AugmentedModel", "cost_spec"]
 
@@ -215,15 +218,17 @@ class AugmentedModel:
 
     def __init__(
         self,
-        model: HumanModel,
+        model: HumanModel | ExactModel,
         gait: Gait,
         p: float = 0.33,
         device: Device | None = None,
         attachment: Attachment | None = None,
         contact: str = "dynamics",
     ):
-        if not isinstance(model, HumanModel):
-            raise ConfigError(f"model: expected a HumanModel, got {type(model).__name__}")
+        if not isinstance(model, HumanModel) and not is_exact(model):
+            raise ConfigError(
+                f"model: expected a HumanModel or ExactModel, got {type(model).__name__}"
+            )
         if not isinstance(gait, Gait):
             raise ConfigError(f"gait: expected a Gait, got {type(gait).__name__}")
         if device is not None and not isinstance(device, Device):
@@ -246,6 +251,11 @@ class AugmentedModel:
                 "dynamics, the paper's baseline) or 'measured' (the measured GRF, as "
                 "robowalk id and OpenSim's InverseDynamicsTool)"
             )
+        if contact == "measured" and is_exact(model):
+            raise ConfigError(
+                "contact='measured' is for the planar model; a 3D user's baseline takes "
+                "its ground contact from the dynamics (contact='dynamics')"
+            )
         if contact == "measured" and not gait.loads:
             raise ConfigError(
                 "contact='measured' needs the measured ground forces: read the gait with "
@@ -264,9 +274,15 @@ class AugmentedModel:
             else self.mean_com_in_pelvis()
         )
         self.e_local = read_only(np.array(attachment.e, dtype=float))
-        sides = model.sides
         #: What the core is given as the attachment (body and coordinate indices, O and E).
-        self.core_attachment: dict[str, Any] = {
+        self.core_attachment: dict[str, Any]
+        settings: dict[str, float | str] = {**self.device.to_dict(self.p), "contact": contact}
+        if is_exact(model):
+            self._core = self._tree_problem(settings)
+            return
+        model = cast(HumanModel, model)
+        sides = model.sides
+        self.core_attachment = {
             "pelvis": model.body_index(sides.pelvis),
             "feet": tuple(model.body_index(f) for f in sides.feet),
             "knees": tuple(model.coordinate_index(k) for k in sides.knees),
@@ -281,14 +297,70 @@ class AugmentedModel:
             np.ascontiguousarray(gait.qdd),
             gait.phase_codes.tolist(),
             self.core_attachment,
-            {**self.device.to_dict(self.p), "contact": contact},
+            settings,
             model._wrenches(gait.loads, gait.n_samples) if contact == "measured" else None,
         )
+
+    def _tree_problem(self, settings: Mapping[str, Any]) -> Any:
+        """The core problem on a 3D user (docs/model.md §16.10): O in the pelvis frame at
+        ``(x, y, 0)``, E in each talus frame at ``(e_x, e_y, 0)`` (the bodies the ankles
+        move), the calcanei (``sides.feet``) on the ground."""
+        model, gait = self.model, self.gait
+        assert is_exact(model)
+        model = cast("ExactModel", model)
+        sides = model.sides
+        ankles = [model.joint_of(f"ankle_angle_{side}")[1] for side in ("l", "r")]
+        o3 = (*map(float, self.o_local), 0.0)
+        e3 = (*map(float, self.e_local), 0.0)
+        self.core_attachment = {
+            "pelvis": model.body_index(sides.pelvis),
+            "feet": tuple(model.body_index(b) for b in ankles),
+            "contacts": tuple(model.body_index(f) for f in sides.feet),
+            "knees": tuple(model.coordinate_index(k) for k in sides.knees),
+            "knee_joints": tuple(model.joint_of(k)[0] for k in sides.knees),
+            "o_local": o3,
+            "e_local": (e3, e3),
+        }
+        return _core.Problem.for_tree(
+            model._core,
+            np.ascontiguousarray(gait.q),
+            np.ascontiguousarray(gait.qd),
+            np.ascontiguousarray(gait.qdd),
+            gait.phase_codes.tolist(),
+            self.core_attachment,
+            settings,
+        )
+
+    @property
+    def is_3d(self) -> bool:
+        """Whether the user is a 3D :class:`~robowalk.ExactModel` (docs/model.md §16.10)."""
+        return is_exact(self.model)
+
+    def contact_origins(self, samples: ArrayLike) -> np.ndarray:
+        """Where each foot's contact wrench acts (its ``mz`` is about this point).
+
+        Parameters
+        ----------
+        samples : array_like of int
+            Gait sample indices.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``(n, 2, 2)``: per sample, the (left, right) points (x, y) in ground: the
+            ankle centres (the feet's origins) of a planar user, the contact bodies'
+            origins (the calcanei) of a 3D one.
+        """
+        q = self.gait.q[np.asarray(samples, dtype=np.int64)]
+        poses = self.model.body_poses(q)
+        if self.is_3d:
+            return np.stack([poses[f][:, :2, 3] for f in self.model.sides.feet], axis=1)
+        return np.stack([poses[f][:, :2] for f in self.model.sides.feet], axis=1)
 
     @classmethod
     def build(
         cls,
-        model: HumanModel,
+        model: HumanModel | ExactModel,
         gait: Gait | None = None,
         p: float = 0.33,
         device: Device | None = None,
@@ -324,13 +396,18 @@ class AugmentedModel:
         """
         if gait is not None and not isinstance(gait, Gait):
             raise ConfigError(f"gait: expected a Gait, got {type(gait).__name__}")
-        walk = gait if gait is not None else Gait.default(model)
+        if gait is None and not isinstance(model, HumanModel):
+            raise ConfigError(
+                "a 3D model needs its walk: pass gait=Gait.from_opensim(motion, grf, "
+                "model=model) (the bundled walk is the planar subject's)"
+            )
+        walk = gait if gait is not None else Gait.default(cast(HumanModel, model))
         return cls(model, walk, p, device, attachment, contact)
 
     @classmethod
     def of(
         cls,
-        model: HumanModel | AugmentedModel,
+        model: HumanModel | ExactModel | AugmentedModel,
         gait: Gait | None = None,
         p: float = 0.33,
         device: Device | None = None,
@@ -368,9 +445,10 @@ class AugmentedModel:
         """
         if isinstance(model, AugmentedModel):
             return model
-        if not isinstance(model, HumanModel):
+        if not isinstance(model, HumanModel) and not is_exact(model):
             raise ConfigError(
-                f"model: expected a HumanModel or an AugmentedModel, got {type(model).__name__}"
+                "model: expected a HumanModel, an ExactModel or an AugmentedModel, got "
+                f"{type(model).__name__}"
             )
         return cls.build(model, gait, p, device, attachment, contact)
 
@@ -384,6 +462,10 @@ class AugmentedModel:
         """
         com = self.model.center_of_mass(self.gait.q)
         pelvis = self.model.body_poses(self.gait.q)[self.model.sides.pelvis]
+        if is_exact(self.model):
+            # pelvis axes: local = Rᵀ (com − origin); O keeps x and y (z is set to 0)
+            local3 = np.einsum("nji,nj->ni", pelvis[:, :3, :3], com - pelvis[:, :3, 3])
+            return local3[:, :2].mean(axis=0)
         d = com - pelvis[:, :2]
         c, s = np.cos(pelvis[:, 2]), np.sin(pelvis[:, 2])
         local = np.column_stack((c * d[:, 0] + s * d[:, 1], -s * d[:, 0] + c * d[:, 1]))

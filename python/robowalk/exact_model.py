@@ -163,6 +163,31 @@ class ExactModel(_StateArrays):
             f"{', '.join(self.body_names)}"
         )
 
+    def joint_of(self, coordinate: str) -> tuple[int, str]:
+        """The joint a coordinate drives and the body that joint moves.
+
+        Parameters
+        ----------
+        coordinate : str
+            A coordinate name (``"ankle_angle_l"``).
+
+        Returns
+        -------
+        tuple of (int, str)
+            The joint's index in the model's joints (OpenSim's order) and its child
+            body's name (``"talus_l"``).
+
+        Raises
+        ------
+        ConfigError
+            If no joint axis is driven by that coordinate.
+        """
+        c = self.coordinate_index(coordinate)
+        for j, joint in enumerate(self._spec.joints):
+            if any(axis.coordinate == c for axis in joint.axes):
+                return j, self._spec.bodies[joint.child].name
+        raise ConfigError(f"coordinate {coordinate!r} drives no joint of model {self.name!r}")
+
     @cached_property
     def sides(self) -> Sides:
         """The pelvis, feet, knees, heels and toes, found by OpenSim's naming."""
@@ -282,7 +307,7 @@ class ExactModel(_StateArrays):
             ``(n, dof)`` (or ``(dof,)``) coordinates, speeds and accelerations.
         phase : array_like
             ``(n,)`` (or a scalar) gait phase labels: ``"SSP_L"``, ``"SSP_R"``,
-            ``"DSP"``, ``"FLIGHT"`` (as :attr:`robowalk.Gait.phase`).
+            ``"DSP"``, ``"FLIGHT"`` (as ``Gait.phase``).
         feet : tuple of (str, str), optional
             The (left, right) bodies that touch the ground; default ``self.sides.feet``
             (``calcn_l``, ``calcn_r``).

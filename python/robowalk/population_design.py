@@ -333,7 +333,7 @@ def optimize_subjects(
         per_subject.append(
             SubjectResult(
                 label=label,
-                height=float(aug.model.height),
+                height=_height(aug),
                 mass=float(aug.model.total_mass),
                 fun=ev["cost"],
                 violation=ev["violation"],
@@ -900,7 +900,7 @@ def adjustable(
         users.append(
             AdjustableUser(
                 label=label,
-                height=float(aug.model.height),
+                height=_height(aug),
                 mass=float(aug.model.total_mass),
                 design=Design.from_vector([lat.lv[il], lat.rv[ir], big_r, th]),
                 fun=float(lat.cost[i, il, ir]),
@@ -946,3 +946,10 @@ def _number(value: Any, name: str, *, positive: bool) -> float:
             f"{name} = {value!r} must be a finite number {'>' if positive else '≥'} 0"
         )
     return v
+
+
+def _height(aug: AugmentedModel) -> float:
+    """The subject's standing height (m): the planar model's, NaN for a 3D user (whose
+    height robowalk does not compute)."""
+    model = aug.model
+    return float(model.height) if isinstance(model, HumanModel) else float("nan")

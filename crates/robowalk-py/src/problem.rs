@@ -678,6 +678,8 @@ impl Problem {
     #[pyo3(signature = (design=None))]
     fn reach<'py>(&self, py: Python<'py>, design: Option<Vec<f64>>) -> PyResult<Bound<'py, PyAny>> {
         let design = design.as_deref().map(design_of).transpose()?;
+        let offsets = design.as_ref().is_some_and(Design::has_offsets);
+        self.pre.check_offsets(offsets).map_err(to_py_err)?;
         let v = self
             .pre
             .samples

@@ -1,0 +1,111 @@
+"""The device on a 3D user (docs/model.md §16.10): the bundled 3D walk (gait2354's
+subject01) with its exact model, the device attached to the 3D bodies.
+
+The device stays in the ground's x-y plane; O sits in the pelvis frame and E in each
+talus frame, their positions projected for the device's kinematics; its forces act on
+the 3D bodies at O and E with zero z; the user's ground contact comes from the
+dynamics (the stance foot's 6-D wrench, the minimum-norm split in double support).
+"""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import robowalk as rw
+from robowalk import datasets
+
+
+@pytest.fixture(scope="module")
+def model() -> rw.ExactModel:
+    return rw.ExactModel.from_osim(datasets.WALK3D_MODEL)
+
+
+@pytest.fixture(scope="module")
+def gait(model) -> rw.Gait:
+    return rw.Gait.from_opensim(datasets.WALK3D_MOTION, datasets.WALK3D_GRF, model=model)
+
+
+@pytest.fixture(scope="module")
+def aug(model, gait) -> rw.AugmentedModel:
+    return rw.AugmentedModel(model, gait)
+
+
+def _designs(n: int) -> list[rw.Design]:
+    rng = np.random.default_rng(3)
+    return [
+        rw.Design(*rng.uniform([0.26, 0.45, 0.15, 10.0], [0.6, 0.75, 0.5, 50.0])) for _ in range(n)
+    ]
+
+
+@pytest.mark.parametrize("window", ["SSP_L", "SSP_R", "DSP"])
+def test_fast_path_equals_slow_path_on_the_3d_walk(aug, window):
+    checked = 0
+    for design in _designs(6):
+        fast = rw.analyze(aug, design, window=window, require_reachable=False)
+        slow = rw.analyze(aug, design, window=window, slow=True, require_reachable=False)
+        for name in ("joint_torques", "contact_wrench", "knee_force_vector"):
+            a, b = getattr(fast, name), getattr(slow, name)
+            ok = np.isfinite(b)
+            scale = 1.0 + np.abs(b[ok]).max()
+            assert np.abs(a[ok] - b[ok]).max() <= 1e-9 * scale, name
+        checked += int(fast.reachable.sum())
+    assert checked > 50
+
+
+def test_without_the_robot_the_response_is_the_contact_solved_inverse_dynamics(model, gait, aug):
+    a = rw.analyze(aug, rw.Design(0.55, 0.55, 0.2, 30.0), window="SSP_R")
+    idx = a.window
+    tau, wrenches = model.contact_solve(gait.q[idx], gait.qd[idx], gait.qdd[idx], gait.phase[idx])
+    columns = [model.coordinate_index(n) for n in a.joint_torque_names]
+    np.testing.assert_allclose(a.joint_torques_without, tau[:, columns], rtol=0, atol=1e-9)
+    # the right foot's (fx, fy, mz) about the calcaneus origin, ground axes
+    right = wrenches[:, 1][:, [3, 4, 2]]
+    np.testing.assert_allclose(a.contact_wrench_without[:, 1], right, rtol=0, atol=1e-9)
+    assert "pelvis_tilt" not in a.joint_torque_names and len(a.joint_torque_names) == 17
+
+
+def test_the_seat_carries_p_w_and_the_robot_loads_reach_the_ground(aug):
+    a = rw.analyze(aug, rw.Design(0.55, 0.55, 0.2, 30.0), window="SSP_R")
+    ok = a.reachable
+    np.testing.assert_allclose(a.seat_force[ok, 1], 0.33 * aug.weight, rtol=1e-9)
+    # Newton's third law: the ground under the user supplies, beyond what it did
+    # without the robot, the opposite of what the robot puts on the user (seat force on
+    # the pelvis, -B on the feet), so that the user's own motion is unchanged
+    added = (a.contact_wrench - a.contact_wrench_without)[ok][:, :, :2].sum(axis=1)
+    robot_on_user = a.seat_force[ok] + a.ankle_force[ok].sum(axis=1)
+    np.testing.assert_allclose(added, -robot_on_user, atol=1e-8 * aug.weight)
+    # and the robot's weight reaches the ground through the user's feet
+    assert np.all(-robot_on_user[:, 1] > 0)
+
+
+def test_optimize_runs_on_the_3d_user_deterministically(aug):
+    r = rw.optimize(aug, strategy="hmil", window="SSP_R", seed=4)
+    assert r.violation == 0 and np.isfinite(r.fun)
+    assert r.analysis.knee_torque.shape[1] == 2
+    # the optimum sits on the paper's constraints as on the planar walk (§13)
+    assert abs(r.x.R - 0.15) < 1e-3
+    code = (
+        "import robowalk as rw; from robowalk import datasets as d\n"
+        "m = rw.ExactModel.from_osim(d.WALK3D_MODEL)\n"
+        "g = rw.Gait.from_opensim(d.WALK3D_MOTION, d.WALK3D_GRF, model=m)\n"
+        "r = rw.optimize(rw.AugmentedModel(m, g), strategy='hmil', window='SSP_R', seed=4)\n"
+        "print(repr(r.fun), r.x.to_vector().tolist())"
+    )
+    env = {**os.environ, "RAYON_NUM_THREADS": "1"}
+    one = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env)
+    assert one.returncode == 0, one.stderr
+    assert one.stdout.split()[0] == repr(r.fun)
+
+
+def test_what_a_3d_user_cannot_take_is_refused_by_name(model, gait, aug):
+    with pytest.raises(rw.ConfigError, match="contact='dynamics'"):
+        rw.AugmentedModel(model, gait, contact="measured")
+    with pytest.raises(rw.ConfigError, match="planar model only"):
+        rw.optimize(aug, strategy="hmil", window="SSP_R", extended=True, iterations=2)
+    with pytest.raises(rw.ConfigError, match="needs its walk"):
+        rw.AugmentedModel.build(model)
