@@ -251,16 +251,42 @@ def test_the_sagittal_reduction_of_gait2354_keeps_the_papers_coordinates(model):
         assert 0.5 < rms < 4.0  # the 3D knee is not the planar ideal knee (§16.8: 2.9, 2.7)
 
 
-def test_the_device_runs_on_the_3d_walk_through_the_sagittal_reduction(tmp_path, capsys):
+def test_the_command_line_runs_the_device_on_the_3d_user(tmp_path, capsys):
+    import json
+
     out = tmp_path / "a"
     files = ["--model", str(datasets.WALK3D_MODEL), "--motion", str(datasets.WALK3D_MOTION)]
     argv = ["analyze", *files, "--grf", str(datasets.WALK3D_GRF), "--out", str(out)]
     assert cli.main(argv) == 0
     captured = capsys.readouterr()
-    assert "sagittal reduction" in captured.err
+    assert "the device acts on the 3D user" in captured.err
     assert "window SSP_R: the trial cuts the left single support" in captured.err
     assert "27 of 27 reachable" in captured.out
-    assert (out / "summary.json").is_file()
+    summary = json.loads((out / "summary.json").read_text())
+    # the same numbers as the Python API's analysis of the 3D user (docs/model.md §16.10)
+    model = robowalk.ExactModel.from_osim(datasets.WALK3D_MODEL)
+    gait = robowalk.Gait.from_opensim(datasets.WALK3D_MOTION, datasets.WALK3D_GRF, model=model)
+    a = robowalk.analyze(
+        robowalk.AugmentedModel(model, gait), robowalk.Design.intuitive(), window="SSP_R"
+    )
+    for key in ("mean_knee_torque_right", "mean_knee_torque_right_without", "rms_motor_torque"):
+        assert summary[key] == pytest.approx(a.summary()[key], rel=1e-12), key
+    # and its figures draw the 3D user (the stick figure projects its bodies onto x-y)
+    assert (
+        cli.main(
+            [
+                "animate",
+                *files,
+                "--grf",
+                str(datasets.WALK3D_GRF),
+                "--out",
+                str(tmp_path / "m"),
+                "-q",
+            ]
+        )
+        == 0
+    )
+    assert (tmp_path / "m" / "stick_figure.png").stat().st_size > 10_000
 
 
 def test_the_cores_3d_bench_fixtures_are_up_to_date():

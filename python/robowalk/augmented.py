@@ -336,6 +336,67 @@ class AugmentedModel:
         """Whether the user is a 3D :class:`~robowalk.ExactModel` (docs/model.md §16.10)."""
         return is_exact(self.model)
 
+    def attachment_points(
+        self, samples: ArrayLike, design: Design | None = None
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """O and E (as the feet carry them) in ground, projected onto x-y.
+
+        Parameters
+        ----------
+        samples : array_like of int
+            Gait sample indices.
+        design : Design, optional
+            A design whose attachment offsets (docs/model.md §12) to apply (planar users).
+
+        Returns
+        -------
+        o : numpy.ndarray
+            ``(n, 2)`` O (m).
+        e : numpy.ndarray
+            ``(n, 2, 2)`` E on the (left, right) foot (m).
+        """
+        q = self.gait.q[np.asarray(samples, dtype=np.int64)]
+        o_local, e_local = np.array(self.o_local), np.array(self.e_local)
+        if design is not None:
+            o_local = o_local + np.array([design.o_dx, design.o_dy])
+            e_local = e_local + np.array([design.e_dx, 0.0])
+        if self.is_3d:
+            model = cast("ExactModel", self.model)
+            names = model.body_names
+            pelvis, feet = self.core_attachment["pelvis"], self.core_attachment["feet"]
+            point = lambda b, p: model.point_kinematics(names[b], (*p, 0.0), q)[:, 0, :2]  # noqa: E731
+            o = point(pelvis, o_local)
+            e = np.stack([point(f, e_local) for f in feet], axis=1)
+            return o, e
+        planar = cast(HumanModel, self.model)
+        sides = planar.sides
+        o = np.atleast_2d(planar.point_kinematics(sides.pelvis, o_local, q)[..., :2])
+        e = np.stack(
+            [np.atleast_2d(planar.point_kinematics(f, e_local, q)[..., :2]) for f in sides.feet],
+            axis=1,
+        )
+        return o, e
+
+    def pelvis_angle(self, samples: ArrayLike) -> np.ndarray:
+        """The pelvis's angle about ground z at the samples.
+
+        Parameters
+        ----------
+        samples : array_like of int
+            Gait sample indices.
+
+        Returns
+        -------
+        numpy.ndarray
+            ``(n,)`` (rad); for a 3D user, the angle of the pelvis's x axis projected
+            onto x-y.
+        """
+        q = self.gait.q[np.asarray(samples, dtype=np.int64)]
+        pose = self.model.body_poses(q)[self.model.sides.pelvis]
+        if self.is_3d:
+            return np.arctan2(pose[:, 1, 0], pose[:, 0, 0])
+        return np.atleast_2d(pose)[:, 2]
+
     def contact_origins(self, samples: ArrayLike) -> np.ndarray:
         """Where each foot's contact wrench acts (its ``mz`` is about this point).
 

@@ -297,9 +297,10 @@ def _common(parser: argparse.ArgumentParser, command: str) -> None:
         metavar="PATH",
         type=Path,
         default=datasets.DEFAULT_MODEL,
-        help="OpenSim model (.osim, planar subset: PinJoints about z, a planar "
-        "ground-pelvis joint); default: the bundled subject01.osim "
-        "(gait10dof18musc scaled to the walk's subject, 72.6 kg)",
+        help="OpenSim model (.osim): a planar model (PinJoints about z, a planar "
+        "ground-pelvis joint) is read in the paper's planar form; a 3D one (gait2354, "
+        "Rajagopal, ...) exactly, the device then acting on the 3D user; default: the "
+        "bundled subject01.osim (gait10dof18musc scaled to the walk's subject, 72.6 kg)",
     )
     group.add_argument(
         "--motion",
@@ -649,11 +650,13 @@ def _results_folder(args: argparse.Namespace) -> Any:
         _finish_folder(args, tmp, pool.wait())
 
 
-def _load(args: argparse.Namespace) -> tuple[robowalk.HumanModel, robowalk.Gait, Path | None]:
+def _load(
+    args: argparse.Namespace,
+) -> tuple[robowalk.HumanModel | robowalk.ExactModel, robowalk.Gait, Path | None]:
     # Refuse a dangerous --out before any work is done (and again before writing).
     args.input_files = _input_files(args)
     check_output_folder(args.out, inputs=args.input_files, force=args.force)
-    model = _planar_model(args.model)
+    model = _device_model(args.model)
     grf = _grf_path(args)
     gait = robowalk.Gait.from_opensim(args.motion, grf, model=model, lowpass_hz=args.lowpass)
     _warn_if_default_model(args)
@@ -854,6 +857,25 @@ def _planar_model(path: Path) -> robowalk.HumanModel:
         file=sys.stderr,
     )
     return model
+
+
+def _device_model(path: Path) -> robowalk.HumanModel | robowalk.ExactModel:
+    """The user the device acts on: the planar reader's model of a planar file, or, for
+    a 3D model it refuses, the exact 3D model itself (docs/model.md §16.10; with a note)."""
+    try:
+        return robowalk.HumanModel.from_osim(path)
+    except robowalk.ModelFileError as planar_error:
+        try:
+            exact = robowalk.ExactModel.from_osim(path)
+        except robowalk.ModelFileError:
+            raise planar_error from None
+    print(
+        f"{PROG}: note: {Path(path).name} is a 3D model ({exact.dof} coordinates): the "
+        "device acts on the 3D user, its ground contact from the 3D dynamics "
+        "(docs/model.md §16.10)",
+        file=sys.stderr,
+    )
+    return exact
 
 
 def _warn_if_default_model(args: argparse.Namespace) -> None:

@@ -25,7 +25,7 @@ import tempfile
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any, cast
 
 import numpy as np
 from matplotlib import pyplot as plt
@@ -38,9 +38,12 @@ from robowalk.analysis import Analysis
 from robowalk.augmented import AugmentedModel
 from robowalk.design import Attachment, Design, Device
 from robowalk.errors import ConfigError, RobowalkError
-from robowalk.gait import Gait
+from robowalk.gait import Gait, is_exact
 from robowalk.io.atomic import atomic_write_bytes, check_output_file
 from robowalk.model import HumanModel
+
+if TYPE_CHECKING:
+    from robowalk.exact_model import ExactModel
 
 __all__ = [
     "ANIMATION_FORMATS",
@@ -162,9 +165,10 @@ def _augmented(
                 "Gait, not an AugmentedModel and another gait"
             )
         return model
-    if not isinstance(model, HumanModel):
+    if not isinstance(model, HumanModel) and not is_exact(model):
         raise ConfigError(
-            f"model: expected a HumanModel or an AugmentedModel, got {type(model).__name__}"
+            "model: expected a HumanModel, an ExactModel or an AugmentedModel, got "
+            f"{type(model).__name__}"
         )
     if gait is None:
         raise ConfigError("gait: the walk the analysis was computed on is needed to draw it")
@@ -224,16 +228,7 @@ def device_geometry(
     _check_on_gait(analysis, aug.gait)
     design = analysis.design
     idx = np.asarray(analysis.window)
-    q = aug.gait.q[idx]
-    human = aug.model
-    sides = human.sides
-    o_local = aug.o_local + np.array([design.o_dx, design.o_dy])
-    e_local = aug.e_local + np.array([design.e_dx, 0.0])
-    o = np.atleast_2d(human.point_kinematics(sides.pelvis, o_local, q)[..., :2])
-    e_foot = np.stack(
-        [np.atleast_2d(human.point_kinematics(f, e_local, q)[..., :2]) for f in sides.feet],
-        axis=1,
-    )
+    o, e_foot = aug.attachment_points(idx, design)
     theta1 = np.asarray(analysis.theta1, dtype=float)
     theta12 = theta1 + np.asarray(analysis.theta2, dtype=float)
     k = o[:, None, :] + design.L * _u(theta1)
@@ -243,7 +238,7 @@ def device_geometry(
     phi2 = phi1 - theta_r
     b1 = o[:, None, :] + design.R * _u(phi1)
     b2 = o[:, None, :] + design.R * _u(phi2)
-    pelvis_angle = np.atleast_2d(human.body_poses(q)[sides.pelvis])[:, 2]
+    pelvis_angle = aug.pelvis_angle(idx)
     local = np.concatenate([phi1, phi2], axis=1) - pelvis_angle[:, None]
     finite = local[np.isfinite(local)]
     if finite.size:
@@ -280,11 +275,14 @@ def _side(name: str) -> str:
     return ""
 
 
-def _skeleton(model: HumanModel) -> list[_Segment]:
+def _skeleton(model: HumanModel | ExactModel) -> list[_Segment]:
     """The user's segments: each body from its joint to its children's joints; a body
     carrying other OpenSim frames (the foot: calcn, toes) as the polygon through them;
-    a terminal body (the torso) from its joint through its COM to twice the COM."""
-    spec = model.spec
+    a terminal body (the torso) from its joint through its COM to twice the COM. A 3D
+    user's segments are 3D polylines (projected onto x-y when drawn)."""
+    if is_exact(model):
+        return _skeleton_3d(cast("ExactModel", model))
+    spec = cast(HumanModel, model).spec
     out = []
     for b, body in enumerate(spec.bodies):
         children = [(j.x, j.y) for j in spec.joints if j.parent == b]
@@ -301,8 +299,37 @@ def _skeleton(model: HumanModel) -> list[_Segment]:
     return out
 
 
+def _skeleton_3d(model: ExactModel) -> list[_Segment]:
+    """:func:`_skeleton` of a 3D model: each body from its origin to each child body's
+    origin (the joint centre, placed where the default pose puts it: a CustomJoint's
+    translations move it with the coordinates, the knee's by a few millimetres), a
+    terminal body through twice its COM."""
+    spec = model.spec
+    poses = model.body_poses(np.zeros(model.dof))
+    out = []
+    for b, body in enumerate(spec.bodies):
+        inverse = np.linalg.inv(poses[body.name])
+        children = [
+            (inverse @ poses[spec.bodies[j.child].name][:, 3])[:3]
+            for j in spec.joints
+            if j.parent == b
+        ]
+        if children:
+            pts = [p for c in children for p in (np.zeros(3), c)]
+        elif any(body.com):
+            pts = [np.zeros(3), 2.0 * np.asarray(body.com, dtype=float)]
+        else:
+            continue
+        out.append(_Segment(body.name, _side(body.name), np.array(pts, dtype=float), False))
+    return out
+
+
 def _segment_points(seg: _Segment, pose: np.ndarray) -> np.ndarray:
-    """A segment's points in ground at one pose ``(x, y, angle)``."""
+    """A segment's points in ground at one pose: ``(x, y, angle)``, or a 3D body's
+    ``(4, 4)`` pose (the points projected onto x-y)."""
+    if pose.shape == (4, 4):
+        pts3 = seg.local @ pose[:3, :3].T + pose[:3, 3]
+        return pts3[:, :2]
     c, s = math.cos(pose[2]), math.sin(pose[2])
     rot = np.array([[c, -s], [s, c]])
     pts = pose[:2] + seg.local @ rot.T
@@ -610,8 +637,8 @@ def stick_figure(
         bar = _nice(0.15 / scale)
     skeleton = _skeleton(aug.model)
     idx = np.asarray(first.window)
-    poses = {k: np.atleast_2d(v) for k, v in aug.model.body_poses(aug.gait.q[idx]).items()}
-    com_xy = np.atleast_2d(aug.model.center_of_mass(aug.gait.q[idx]))
+    poses = _poses(aug, idx)
+    com_xy = np.atleast_2d(aug.model.center_of_mass(aug.gait.q[idx]))[:, :2]
     n = len(named)
     fig = plots._figure(5.6, 5.8) if n == 1 else plots._figure(3.1 * n + 0.6, 6.0)
     axes = np.atleast_1d(fig.subplots(1, n, sharex=True, sharey=True, squeeze=False)[0])
@@ -667,9 +694,22 @@ def stick_figure(
     return fig
 
 
-def _floor_height(model: HumanModel, q: np.ndarray) -> float:
+def _poses(aug: AugmentedModel, idx: np.ndarray) -> dict[str, np.ndarray]:
+    """Every body's pose at the window samples: ``(n, 3)`` planar, ``(n, 4, 4)`` 3D."""
+    return {k: np.asarray(v) for k, v in aug.model.body_poses(aug.gait.q[idx]).items()}
+
+
+def _floor_height(model: HumanModel | ExactModel, q: np.ndarray) -> float:
     """The lowest heel or toe point over the samples (m): where the floor line is drawn."""
     sides = model.sides
+    if is_exact(model):
+        origin = (0.0, 0.0, 0.0)
+        return float(
+            min(
+                np.min(model.point_kinematics(p, origin, q)[:, 0, 1])
+                for p in (*sides.heels, *sides.toes)
+            )
+        )
     lows = [
         np.min(np.atleast_2d(model.point_kinematics(p, (0.0, 0.0), q))[:, 1])
         for p in (*sides.heels, *sides.toes)
@@ -927,8 +967,8 @@ def _animation_figure(analysis: Analysis, aug: AugmentedModel) -> tuple[Figure, 
     n = idx.size
     skeleton = _skeleton(aug.model)
     q = aug.gait.q[idx]
-    poses = {k: np.atleast_2d(v) for k, v in aug.model.body_poses(q).items()}
-    com_xy = np.atleast_2d(aug.model.center_of_mass(q))
+    poses = _poses(aug, idx)
+    com_xy = np.atleast_2d(aug.model.center_of_mass(q))[:, :2]
     scale, bar = _force_scale([analysis])
     fig = plots._figure(9.0, 5.0)
     grid = fig.add_gridspec(2, 2, width_ratios=(1.0, 1.35))
