@@ -314,7 +314,9 @@ def test_analyze_arguments(aug, kw, fragment) -> None:
 
 def test_analyze_model_argument(gait) -> None:
     raises(
-        ConfigError, "model: expected a HumanModel, an ExactModel or an AugmentedModel", lambda: rw.analyze("m")
+        ConfigError,
+        "model: expected a HumanModel, an ExactModel or an AugmentedModel",
+        lambda: rw.analyze("m"),
     )
 
 

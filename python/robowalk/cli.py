@@ -839,16 +839,24 @@ def _id_inputs(args: argparse.Namespace) -> tuple[Any, Any, Any, Path | None, st
     return model, gait, result, grf, "inverse_dynamics.sto"
 
 
-def _planar_model(path: Path) -> robowalk.HumanModel:
-    """The paper's planar model of a file: the planar reader's ideal-knee reduction, or,
-    for a 3D model it refuses, the sagittal reduction of the exact model (with a note)."""
+def _read_model(path: Path) -> robowalk.HumanModel | robowalk.ExactModel:
+    """The planar reader's model of a file, or, for a 3D model it refuses, the exact one
+    (the planar reader's error when neither reads it)."""
     try:
         return robowalk.HumanModel.from_osim(path)
     except robowalk.ModelFileError as planar_error:
         try:
-            exact = robowalk.ExactModel.from_osim(path)
+            return robowalk.ExactModel.from_osim(path)
         except robowalk.ModelFileError:
             raise planar_error from None
+
+
+def _planar_model(path: Path) -> robowalk.HumanModel:
+    """The paper's planar model of a file: the planar reader's ideal-knee reduction, or,
+    for a 3D model it refuses, the sagittal reduction of the exact model (with a note)."""
+    exact = _read_model(path)
+    if isinstance(exact, robowalk.HumanModel):
+        return exact
     model = exact.sagittal()
     print(
         f"{PROG}: note: {Path(path).name} is a 3D model: using its sagittal reduction "
@@ -862,20 +870,15 @@ def _planar_model(path: Path) -> robowalk.HumanModel:
 def _device_model(path: Path) -> robowalk.HumanModel | robowalk.ExactModel:
     """The user the device acts on: the planar reader's model of a planar file, or, for
     a 3D model it refuses, the exact 3D model itself (docs/model.md §16.10; with a note)."""
-    try:
-        return robowalk.HumanModel.from_osim(path)
-    except robowalk.ModelFileError as planar_error:
-        try:
-            exact = robowalk.ExactModel.from_osim(path)
-        except robowalk.ModelFileError:
-            raise planar_error from None
-    print(
-        f"{PROG}: note: {Path(path).name} is a 3D model ({exact.dof} coordinates): the "
-        "device acts on the 3D user, its ground contact from the 3D dynamics "
-        "(docs/model.md §16.10)",
-        file=sys.stderr,
-    )
-    return exact
+    model = _read_model(path)
+    if isinstance(model, robowalk.ExactModel):
+        print(
+            f"{PROG}: note: {Path(path).name} is a 3D model ({model.dof} coordinates): the "
+            "device acts on the 3D user, its ground contact from the 3D dynamics "
+            "(docs/model.md §16.10)",
+            file=sys.stderr,
+        )
+    return model
 
 
 def _warn_if_default_model(args: argparse.Namespace) -> None:
