@@ -12,6 +12,7 @@ from __future__ import annotations
 import os
 import subprocess
 import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -109,3 +110,33 @@ def test_what_a_3d_user_cannot_take_is_refused_by_name(model, gait, aug):
         rw.optimize(aug, strategy="hmil", window="SSP_R", extended=True, iterations=2)
     with pytest.raises(rw.ConfigError, match="needs its walk"):
         rw.AugmentedModel.build(model)
+
+
+def test_the_device_acts_on_rajagopals_walker_knees():
+    # Rajagopal 2016 (39 coordinates: walker knees, patellae coupled) on a synthetic
+    # stepping motion: its knees turn about -z, which its sagittal reduction cannot keep
+    # (docs/model.md §16.8); the 3D user needs no such reduction
+    path = Path(__file__).parent / "data" / "opensim3d" / "Rajagopal2016.osim"
+    model = rw.ExactModel.from_osim(path)
+    n, names = 30, model.coordinate_names
+    t = np.linspace(0.0, 0.5, n)
+    q, qd, qdd = (np.zeros((n, model.dof)) for _ in range(3))
+    q[:, names.index("pelvis_ty")] = 0.95
+    w = 2 * np.pi * 2
+    for side, lag in (("l", 0.0), ("r", np.pi)):
+        for coord, mean, amp in (("hip_flexion", 0.0, 0.3), ("knee_angle", 0.4, 0.3)):
+            c = names.index(f"{coord}_{side}")
+            q[:, c] = mean + amp * np.sin(w * t + lag)
+            qd[:, c] = amp * w * np.cos(w * t + lag)
+            qdd[:, c] = -amp * w * w * np.sin(w * t + lag)
+    phase = np.array(["SSP_L"] * 10 + ["DSP"] * 10 + ["SSP_R"] * 10)
+    aug = rw.AugmentedModel(model, rw.Gait(t, q, qd, qdd, phase, names))
+    design = rw.Design(0.5, 0.6, 0.2, 30.0)
+    for window in ("SSP_L", "DSP", "SSP_R"):
+        fast = rw.analyze(aug, design, window=window, require_reachable=False)
+        slow = rw.analyze(aug, design, window=window, slow=True, require_reachable=False)
+        ok = np.isfinite(slow.joint_torques)
+        assert ok.any()
+        scale = 1.0 + np.abs(slow.joint_torques[ok]).max()
+        assert np.abs(fast.joint_torques[ok] - slow.joint_torques[ok]).max() < 1e-9 * scale
+    assert rw.optimize(aug, strategy="hmil", window="SSP_R", seed=0, iterations=10).violation == 0

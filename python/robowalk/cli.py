@@ -1840,7 +1840,27 @@ def _exact_info(path: Path) -> dict[str, Any]:
         "nodes": int(exact._core.node_count),
         "notes": list(exact.notes),
         "sagittal": _sagittal_info(exact),
+        "device": _device_info(exact),
     }
+
+
+def _device_info(exact: robowalk.ExactModel) -> dict[str, Any]:
+    """Whether the device can act on the model as a 3D user (docs/model.md §16.10):
+    the pelvis, knees and ankles found by OpenSim's naming, a six-coordinate base."""
+    try:
+        sides = exact.sides
+        for side in ("l", "r"):
+            exact.joint_of(f"ankle_angle_{side}")
+        root = next(j for j in exact.spec.joints if j.parent == -1)
+        base = {a.coordinate for a in root.axes if a.coordinate >= 0}
+        if len(base) != 6:
+            raise robowalk.ConfigError(
+                f"joint {root.name!r} between ground and {sides.pelvis!r} has {len(base)} "
+                "coordinates; the 3D user's contact solve needs six (a floating base)"
+            )
+    except (robowalk.RobowalkError, StopIteration) as e:
+        return {"usable": False, "why": str(e) or "no joint to ground"}
+    return {"usable": True, "knees": list(sides.knees), "contacts": list(sides.feet)}
 
 
 def _sagittal_info(exact: robowalk.ExactModel) -> dict[str, Any]:
@@ -2014,10 +2034,19 @@ def _info_lines(info: Mapping[str, Any]) -> list[str]:
             lines.append(f"  REFUSED with exact joints: {exact['refused']}")
         if not info["accepted"]:
             lines.append(f"  REFUSED by robowalk's planar reader: {info['refused']}")
+            device = exact.get("device") or {}
+            if device.get("usable"):
+                lines.append(
+                    "  analyze/optimize/compare/animate: the device acts on the 3D user "
+                    f"(docs/model.md §16.10; knees {', '.join(device['knees'])}, on the ground "
+                    f"{', '.join(device['contacts'])})"
+                )
+            elif device:
+                lines.append(f"  the device cannot act on it as a 3D user: {device['why']}")
             sagittal = exact.get("sagittal") or {}
             if sagittal.get("usable"):
                 lines.append(
-                    "  analyze/optimize/compare use its sagittal reduction (docs/model.md §16.8): "
+                    "  its sagittal reduction (ExactModel.sagittal(), docs/model.md §16.8): "
                     + ", ".join(sagittal["coordinates"])
                 )
             elif sagittal:
