@@ -73,6 +73,26 @@ pub fn polish_steps<F: BatchObjective + ?Sized>(
     first: f64,
     last: f64,
 ) -> (Polished<F::Score>, f64) {
+    polish_reaching(f, bounds, x, start, budget, first, last, 0)
+}
+
+/// [`polish_steps`] whose restorations look farther when they must: a restoration
+/// whose far end (two steps away) is still on the infeasible side looks twice as far,
+/// up to `doublings` times (so up to `2^(doublings+1)` steps), before it gives up. A
+/// constraint along which the restoring axis changes more than twice as fast as the
+/// axis moved along (normalized coordinates) is only reached so; `doublings = 0` is
+/// [`polish_steps`], bit for bit.
+#[allow(clippy::too_many_arguments)]
+pub fn polish_reaching<F: BatchObjective + ?Sized>(
+    f: &F,
+    bounds: &Bounds,
+    x: &[f64],
+    start: F::Score,
+    budget: usize,
+    first: f64,
+    last: f64,
+    doublings: usize,
+) -> (Polished<F::Score>, f64) {
     let dim = bounds.dim();
     let dirs = directions(dim);
     let m = dirs.len();
@@ -119,18 +139,34 @@ pub fn polish_steps<F: BatchObjective + ?Sized>(
             }
         }
         // The far ends; only those back on the feasible side (no worse by violation
-        // than the current point) bracket the constraint.
-        if !brackets.is_empty() {
-            if spent + brackets.len() > budget {
+        // than the current point) bracket the constraint. One still on the infeasible
+        // side looks twice as far (its far end becomes its bad end), `doublings` times.
+        let mut open: Vec<usize> = (0..brackets.len()).collect();
+        for round in 0..=doublings {
+            if open.is_empty() {
+                break;
+            }
+            if spent + open.len() > budget {
                 break 'rounds;
             }
-            let ends = score_points(f, bounds, dim, &brackets, 1, |b, _| b.good);
-            spent += brackets.len();
-            for (b, e) in brackets.iter_mut().zip(ends) {
+            let ends = score_indexed(f, bounds, dim, &brackets, &open);
+            spent += open.len();
+            let mut next = Vec::new();
+            for (&i, e) in open.iter().zip(ends) {
+                let b = &mut brackets[i];
                 b.score = e;
+                if e.violation() > best.violation() && round < doublings {
+                    let sign = (b.good - b.y[b.axis]).signum();
+                    let far = (b.good + sign * (b.good - b.y[b.axis]).abs()).clamp(0.0, 1.0);
+                    if far != b.good {
+                        (b.bad, b.good) = (b.good, far);
+                        next.push(i);
+                    }
+                }
             }
-            brackets.retain(|b| b.score.violation() <= best.violation());
+            open = next;
         }
+        brackets.retain(|b| b.score.violation() <= best.violation());
         for _ in 0..SECTIONS {
             let cost = brackets.len() * POINTS;
             if brackets.is_empty() || spent + cost > budget {
@@ -220,6 +256,26 @@ fn score_points<F: BatchObjective + ?Sized>(
     out
 }
 
+/// Scores, in parallel, the far end (`good`) of the brackets `which` (in that order).
+fn score_indexed<F: BatchObjective + ?Sized>(
+    f: &F,
+    bounds: &Bounds,
+    dim: usize,
+    brackets: &[Bracket<F::Score>],
+    which: &[usize],
+) -> Vec<F::Score> {
+    let mut rows = Vec::with_capacity(which.len() * dim);
+    for &i in which {
+        let b = &brackets[i];
+        rows.extend_from_slice(&b.y);
+        let k = rows.len() - dim + b.axis;
+        rows[k] = b.good;
+    }
+    let mut out = vec![F::Score::WORST; which.len()];
+    evaluate_rows(bounds, &rows, dim, f, &mut out);
+    out
+}
+
 /// The pattern's unit directions: ± each axis first, then, in each plane of two axes,
 /// `ANGLES` directions evenly around the circle less the axes already in.
 fn directions(dim: usize) -> Vec<Vec<f64>> {
@@ -272,5 +328,46 @@ mod tests {
         // No budget: the start, as given.
         let q = polish(&f, &bounds, &start, f(&start), 0);
         assert_eq!((q.x, q.evaluations), (start.to_vec(), 0));
+    }
+
+    #[test]
+    fn restorations_that_reach_farther_follow_a_shallow_constraint() {
+        // Strategy 1's geometry at the representative's sample (docs/model.md §11):
+        // feasible where 3.2 x + y ≥ 2.22, the cost falling steeply with x and rising
+        // slowly with y, so the descent runs along the constraint toward the vertex with
+        // y's upper bound, (0.38125, 1). Stepping −x leaves the feasible side and takes
+        // 3.2 steps of +y to come back: beyond the plain polish's 2 steps, and no
+        // diagonal of the pattern lies within the feasible descent cone (72°–89° from
+        // −x), so it stalls at the start.
+        let f = |p: &[f64]| Score {
+            cost: p[0] + 0.014 * p[1],
+            violation: (2.22 - 3.2 * p[0] - p[1]).max(0.0),
+        };
+        let bounds = Bounds::new(vec![0.0, 0.0], vec![1.0, 1.0]).unwrap();
+        let start = [0.6, 2.22 - 3.2 * 0.6 + 1e-9];
+        let vertex = [(2.22 - 1.0) / 3.2, 1.0];
+        let plain = polish(&f, &bounds, &start, f(&start), 20_000);
+        assert!((plain.x[0] - vertex[0]).abs() > 0.1, "{plain:?}");
+        for doublings in [1, 2, 3] {
+            let (p, _) = polish_reaching(
+                &f,
+                &bounds,
+                &start,
+                f(&start),
+                20_000,
+                FIRST_STEP,
+                LAST_STEP,
+                doublings,
+            );
+            assert!(p.best.is_feasible());
+            assert!(
+                (p.x[0] - vertex[0]).abs() < 1e-5 && (p.x[1] - vertex[1]).abs() < 1e-5,
+                "{doublings} doublings: {p:?}"
+            );
+            assert!(p.evaluations <= 20_000);
+        }
+        // No doublings: the plain polish, bit for bit.
+        let (q, _) = polish_reaching(&f, &bounds, &start, f(&start), 20_000, FIRST_STEP, LAST_STEP, 0);
+        assert_eq!(q, plain);
     }
 }
