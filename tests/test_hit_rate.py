@@ -12,11 +12,22 @@ their bounds): no cell is better. The table is in ``benches/README.md``. The pap
 plain PSO (one swarm, 100 iterations) ends in J₃'s worse basin (L = 0.65 m, r = 0.33 m,
 J₃ ≈ 107 205) for about half the seeds.
 
-Strategy 1 (per-sample) is not polished and its representative is one of its per-sample
-optima, not an optimum of J₂: it is guarded at its measured rate over fewer seeds (its
-runs take longer), not at the goal.
+Strategy 1 (per-sample; 1 swarm in a ring, 20 iterations per sample, then its
+refinement: the optima shared among the samples and the two best on the window polished
+on their own sample, docs/model.md §11) is held to the same goal over seeds 0–99: its
+representative's J₂ within 0.1 % of the best known for at least 99 (measured: 100 of
+100, and 200 of 200 on seeds 100–299). Its best known value is still the best over
+every run, refined or not: 185 553.93, from the paper's unrefined PSO (one global
+swarm, seed 75), whose optimum at the 22nd window sample was only a local optimum of
+that sample's J₁ (799.57; the sample's best is 437.58, at L = 0.65 m), close to J₂'s
+optimum (185 549.13, a lower bound for any representative). The refined runs end
+at 185 639.39–185 649 (median 185 639.48), 0.046 % above it: the exact optimum of J₁
+at the 24th window sample, checked on a 401 × 401 (L, r) grid refined five times
+around it at R and θopt on their bounds (J₁ 6 385.0024, J₂ 185 639.395), and no cell of
+a 41⁴ grid of the whole box is better at that sample.
 
-The whole module takes about 20 s (the 230 runs, straight from the core, no analysis).
+The whole module takes about 25 s on a quiet machine (the 300 runs, straight from the
+core, no analysis).
 """
 
 from __future__ import annotations
@@ -44,7 +55,13 @@ def _core_runs(aug: rw.AugmentedModel, strategy: str, seeds: range) -> np.ndarra
     search)."""
     from robowalk.augmented import cost_spec
     from robowalk.design import bounds_arrays
-    from robowalk.optimize import PER_SAMPLE_SWARMS, STRATEGIES, SWARM_DEFAULTS
+    from robowalk.optimize import (
+        PER_SAMPLE_POLISH,
+        PER_SAMPLE_SWARMS,
+        PER_SAMPLE_TOPOLOGY,
+        STRATEGIES,
+        SWARM_DEFAULTS,
+    )
 
     defaults = inspect.signature(rw.optimize).parameters
     _, lower, upper = bounds_arrays(None, False, aug.device)
@@ -60,19 +77,21 @@ def _core_runs(aug: rw.AugmentedModel, strategy: str, seeds: range) -> np.ndarra
             **SWARM_DEFAULTS,
         }
         if strategy == "per-sample":
-            settings["swarms"] = PER_SAMPLE_SWARMS
+            settings.update(
+                swarms=PER_SAMPLE_SWARMS, topology=PER_SAMPLE_TOPOLOGY, polish=PER_SAMPLE_POLISH
+            )
         raw = aug._core.optimize(strategy, idx, (lower, upper), spec, settings, per_sample, None)
         ev = raw["evaluation"]
         out.append(ev["cost"] if ev["violation"] == 0 else np.inf)
     return np.array(out)
 
 
-# Measured (benches/README.md, "Hit rate"): HMIL and whole-gait 100 hits in seeds 0–99
-# (the paper's PSO: 52 and 90); per-sample 20 in seeds 0–29 (59 in 0–99; the paper's
-# PSO: 55).
+# Measured (benches/README.md, "Hit rate"): 100 hits in seeds 0–99 for each strategy
+# (the paper's PSO: 52, 90 and 55; strategy 1's former default, 4 global swarms
+# unrefined: 59).
 @pytest.mark.parametrize(
     ("strategy", "seeds", "misses"),
-    [("hmil", 100, 1), ("whole-gait", 100, 1), ("per-sample", 30, 12)],
+    [("hmil", 100, 1), ("whole-gait", 100, 1), ("per-sample", 100, 1)],
 )
 def test_the_default_search_finds_the_best_known_optimum_for_almost_every_seed(
     aug, strategy, seeds, misses

@@ -61,11 +61,19 @@ SWARM_DEFAULTS: dict[str, Any] = {
     "polish": 10000,
     "merge_after": None,
 }
-#: Strategy 1's swarms unless told otherwise: it is never polished, and its 20
-#: iterations per sample find better per-sample optima in 4 swarms than in 8 (its
-#: representative within 0.1 % of the best known for 59 of seeds 0–99 against 53;
-#: benches/README.md, "Hit rate").
-PER_SAMPLE_SWARMS: int = 4
+#: Strategy 1's swarms unless told otherwise: one swarm in a ring
+#: (:data:`~robowalk.optimize.PER_SAMPLE_TOPOLOGY`), whose local bests keep the basins
+#: apart along the stance, then the refinement of docs/model.md §11 (the optima shared
+#: among the samples, the two best on the window polished on their own sample, with
+#: :data:`~robowalk.optimize.PER_SAMPLE_POLISH` evaluations): its representative is within
+#: 0.1 % of the best known for each of seeds 0–99 and 100–299 (4 global swarms, the
+#: former default, unrefined: 59 of 0–99; benches/README.md, "Hit rate").
+PER_SAMPLE_SWARMS: int = 1
+#: Strategy 1's topology unless told otherwise (see :data:`~robowalk.optimize.PER_SAMPLE_SWARMS`).
+PER_SAMPLE_TOPOLOGY: str = "ring"
+#: Strategy 1's polish unless told otherwise: evaluations, in all, of the polish of its
+#: two best per-sample optima (0: no refinement, the paper's strategy 1).
+PER_SAMPLE_POLISH: int = 16000
 #: The paper's plain global-best PSO (one swarm, no merge, no polish).
 PAPER_SWARM: dict[str, Any] = {"swarms": 1, "topology": "global", "polish": 0, "merge_after": None}
 #: Status codes of :class:`OptimizeResult` (scipy's ``99``: the callback stopped it).
@@ -364,11 +372,15 @@ def optimize(
         :data:`~robowalk.optimize.PER_SAMPLE_SWARMS`; 1 is the paper's single swarm).
     topology : {"global", "ring"}, optional
         Whom a particle follows: its swarm's best or its ring neighbours' (default:
-        :data:`~robowalk.optimize.SWARM_DEFAULTS`).
+        :data:`~robowalk.optimize.SWARM_DEFAULTS`; strategy 1:
+        :data:`~robowalk.optimize.PER_SAMPLE_TOPOLOGY`).
     polish : int, optional
         Evaluations, in all, of the constrained pattern search from the best design of
         each basin after the swarm (docs/model.md §10; 0: none; default:
-        :data:`~robowalk.optimize.SWARM_DEFAULTS`; strategies 2 and 3 only).
+        :data:`~robowalk.optimize.SWARM_DEFAULTS`). Strategy 1: of the polish of its two
+        per-sample optima best on the window, each on its own sample, after the optima
+        are shared among the samples (docs/model.md §11; 0: neither, the paper's
+        strategy 1; default :data:`~robowalk.optimize.PER_SAMPLE_POLISH`).
     merge_after : int, optional
         The iteration after which the swarms merge into one that follows the overall
         best (default: :data:`~robowalk.optimize.SWARM_DEFAULTS`: never; ``-1``:
@@ -450,8 +462,13 @@ def optimize(
     if callback is not None and not callable(callback):
         raise ConfigError(f"callback = {callback!r}: expected a callable or None")
     swarm = _swarm_settings(swarms, topology, polish, merge_after, particles)
-    if strategy == "per-sample" and swarms is None:
-        swarm["swarms"] = min(PER_SAMPLE_SWARMS, int(particles))
+    if strategy == "per-sample":
+        if swarms is None:
+            swarm["swarms"] = min(PER_SAMPLE_SWARMS, int(particles))
+        if topology is None:
+            swarm["topology"] = PER_SAMPLE_TOPOLOGY
+        if polish is None:
+            swarm["polish"] = PER_SAMPLE_POLISH
     coefficients = {
         "inertia": inertia,
         "cognitive": cognitive,

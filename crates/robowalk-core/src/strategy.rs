@@ -3,10 +3,14 @@
 //!
 //! 1. **Per sample**: a PSO on J₁ at each window sample in turn, for a few iterations
 //!    each, the swarm carried from one sample to the next with its personal bests
-//!    re-scored on the new sample. Gives one optimum per sample, their mean, and a
-//!    representative: the per-sample optimum best over the whole window by Deb's rules
-//!    on (violation, J₂). The time budget covers the whole run: when it is used up the
-//!    run stops after the current iteration, with the optima of the samples reached.
+//!    re-scored on the new sample. With `polish > 0` the optima are then refined: each
+//!    sample takes the best of all the samples' optima on its J₁ (they are shared),
+//!    and the [`POLISHED_OPTIMA`] best of them on the window are polished on their own
+//!    sample's J₁ ([`polish_reaching`], `polish` evaluations in all). Gives one
+//!    optimum per sample, their mean, and a representative: the per-sample optimum best
+//!    over the whole window by Deb's rules on (violation, J₂). The time budget covers
+//!    the whole run: when it is used up the run stops after the current iteration, with
+//!    the optima of the samples reached (refined; not when the callback stopped it).
 //! 2. **Whole gait**: one PSO on J₂ over the window.
 //! 3. **Human model in the loop (HMIL)**: one PSO on J₃ over the window.
 
@@ -16,12 +20,14 @@ use crate::augmented::{Precompute, SampleContext};
 use crate::cost::{evaluate, CostSpec, Evaluation, Objective as CostObjective};
 use crate::cost_batch;
 use crate::error::{Error, Result};
+use crate::polish::polish_reaching;
 use crate::pso::{
-    basins, minimize, Basin, BatchObjective, Bounds, HistoryEntry, Progress, PsoSettings, StopReason, Swarm,
-    CHUNK,
+    basins, minimize, Basin, BatchObjective, Bounds, HistoryEntry, Polished, Progress, PsoSettings,
+    StopReason, Swarm, CHUNK, FIRST_STEP, LAST_STEP,
 };
 use crate::robot::Design;
 use crate::simd::LANES;
+use rayon::prelude::*;
 
 /// Which strategy to run.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -50,8 +56,9 @@ impl Strategy {
 /// Strategy 1's extra outputs.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PerSampleOutcome {
-    /// The optimum found at each window sample, scored by J₁ at that sample (only the
-    /// samples reached when the time budget stopped the run).
+    /// The optimum found at each window sample (refined, when `polish > 0`), scored by
+    /// J₁ at that sample (only the samples reached when the time budget stopped the
+    /// run).
     pub optima: Vec<(Evaluation, Vec<f64>)>,
     /// The mean of the optima, scored by J₂ over the window.
     pub mean: (Evaluation, Vec<f64>),
@@ -113,10 +120,18 @@ impl BatchObjective for DesignObjective<'_> {
     }
 
     fn evaluate_rows(&self, rows: &[f64], dim: usize, out: &mut [Evaluation]) {
-        let designs: Result<Vec<Design>> = rows.chunks_exact(dim).map(Design::from_vector).collect();
-        match designs {
-            Ok(designs) => cost_batch::evaluate_many(self.pre, self.window, &designs, self.spec, out),
-            Err(_) => out.iter_mut().for_each(|o| *o = Evaluation::WORST),
+        // On the stack (no allocation per batch: strategy 1 scores one sample per call).
+        let mut designs = [Design::new(0.0, 0.0, 0.0, 0.0); CHUNK];
+        for (rows, out) in rows.chunks(CHUNK * dim.max(1)).zip(out.chunks_mut(CHUNK)) {
+            let n = rows.len() / dim.max(1);
+            let parsed = rows
+                .chunks_exact(dim.max(1))
+                .zip(designs.iter_mut())
+                .try_for_each(|(x, d)| Design::from_vector(x).map(|x| *d = x));
+            match parsed {
+                Ok(()) => cost_batch::evaluate_many(self.pre, self.window, &designs[..n], self.spec, out),
+                Err(_) => out.iter_mut().for_each(|o| *o = Evaluation::WORST),
+            }
         }
     }
 }
@@ -253,8 +268,27 @@ fn per_sample(
             break;
         }
     }
+    // The refinement (docs/model.md §11): the optima shared among the samples, then the
+    // best of them on the window polished on their own sample.
+    let mut extra = 0;
+    let refine = settings.polish > 0 && stop != StopReason::Callback;
+    if refine {
+        extra += share_optima(pre, samples, &spec, &mut optima);
+    }
     let whole = objective(pre, samples, &spec);
-    let scored: Vec<Evaluation> = optima.iter().map(|(_, x)| whole.evaluate(x)).collect();
+    let mut scored = score_on_window(&whole, &optima);
+    extra += scored.len();
+    if refine {
+        extra += polish_best_optima(
+            pre,
+            samples,
+            &spec,
+            &swarm.bounds,
+            &mut optima,
+            &mut scored,
+            settings.polish,
+        );
+    }
     let representative = (0..scored.len())
         .reduce(|best, i| {
             if scored[i].better_than(&scored[best]) {
@@ -282,13 +316,124 @@ fn per_sample(
         x: outcome.optima[representative].1.clone(),
         best: scored[representative],
         history,
-        evaluations: swarm.evaluations + scored.len() + 1,
+        evaluations: swarm.evaluations + extra + 1,
         iterations: done,
         stop,
         wall_time: start.elapsed().as_secs_f64(),
         per_sample: Some(outcome),
         basins,
     })
+}
+
+/// How many of strategy 1's per-sample optima, the best on the window, are polished.
+pub const POLISHED_OPTIMA: usize = 2;
+/// How many times a restoration of strategy 1's polish may double its reach
+/// ([`polish_reaching`]): up to 8 steps. J₁'s optimum at the sample that gives the
+/// representative on the bundled walk lies on LL₁ = 0.20 m at a slope of 3.2 in (L,
+/// θopt) (normalized), beyond the 2 steps of the plain polish, which stalls there.
+pub const REACH_DOUBLINGS: usize = 2;
+
+/// Each per-sample optimum scored on the whole window (in parallel, sample order).
+fn score_on_window(whole: &DesignObjective<'_>, optima: &[(Evaluation, Vec<f64>)]) -> Vec<Evaluation> {
+    optima.par_iter().map(|(_, x)| whole.evaluate(x)).collect()
+}
+
+/// The optima shared among the samples (a warm start of each from the others): each
+/// sample's optimum becomes the best of all the samples' optima on that sample's J₁
+/// (Deb's rules; its own, then the first in sample order, on ties). A swarm that ended
+/// a sample in a worse basin so takes a neighbour's better design. Returns the
+/// evaluations spent (one per optimum and sample).
+fn share_optima(
+    pre: &Precompute,
+    samples: &[SampleContext],
+    spec: &CostSpec,
+    optima: &mut [(Evaluation, Vec<f64>)],
+) -> usize {
+    let n = optima.len();
+    let Some(dim) = optima.first().map(|(_, x)| x.len()) else {
+        return 0;
+    };
+    let rows: Vec<f64> = optima.iter().flat_map(|(_, x)| x.iter().copied()).collect();
+    let picks: Vec<Option<(Evaluation, usize)>> = (0..n)
+        .into_par_iter()
+        .map(|k| {
+            let f = objective(pre, &samples[k..k + 1], spec);
+            let mut scores = vec![Evaluation::WORST; n];
+            f.evaluate_rows(&rows, dim, &mut scores);
+            let mut pick: Option<(Evaluation, usize)> = None;
+            for (j, e) in scores.iter().enumerate() {
+                if e.better_than(pick.as_ref().map_or(&optima[k].0, |p| &p.0)) {
+                    pick = Some((*e, j));
+                }
+            }
+            pick
+        })
+        .collect();
+    for (k, pick) in picks.into_iter().enumerate() {
+        if let Some((e, j)) = pick {
+            optima[k] = (e, rows[j * dim..(j + 1) * dim].to_vec());
+        }
+    }
+    n * n
+}
+
+/// Polishes the [`POLISHED_OPTIMA`] per-sample optima best on the window (`scored`,
+/// Deb's rules, sample order on ties) on their own sample's J₁, side by side, with
+/// `budget / POLISHED_OPTIMA` evaluations each (restorations reaching up to
+/// [`REACH_DOUBLINGS`] doublings); a polished optimum replaces its sample's (it is
+/// better on J₁ there) and is scored on the window anew. Returns the evaluations spent.
+fn polish_best_optima(
+    pre: &Precompute,
+    samples: &[SampleContext],
+    spec: &CostSpec,
+    bounds: &Bounds,
+    optima: &mut [(Evaluation, Vec<f64>)],
+    scored: &mut [Evaluation],
+    budget: usize,
+) -> usize {
+    let mut order: Vec<usize> = (0..optima.len()).collect();
+    // A stable sort by Deb's rules: deterministic whatever the ties.
+    order.sort_by(|&a, &b| {
+        if scored[a].better_than(&scored[b]) {
+            std::cmp::Ordering::Less
+        } else if scored[b].better_than(&scored[a]) {
+            std::cmp::Ordering::Greater
+        } else {
+            std::cmp::Ordering::Equal
+        }
+    });
+    order.truncate(POLISHED_OPTIMA);
+    let share = budget / order.len().max(1);
+    // Each polish is a sequence of its own: run them side by side.
+    let polished: Vec<(usize, Polished<Evaluation>)> = order
+        .par_iter()
+        .map(|&k| {
+            let f = objective(pre, &samples[k..k + 1], spec);
+            let (score, x) = &optima[k];
+            let p = polish_reaching(
+                &f,
+                bounds,
+                x,
+                *score,
+                share,
+                FIRST_STEP,
+                LAST_STEP,
+                REACH_DOUBLINGS,
+            );
+            (k, p.0)
+        })
+        .collect();
+    let whole = objective(pre, samples, spec);
+    let mut spent = 0;
+    for (k, p) in polished {
+        spent += p.evaluations;
+        if p.best.better_than(&optima[k].0) {
+            scored[k] = whole.evaluate(&p.x);
+            spent += 1;
+            optima[k] = (p.best, p.x);
+        }
+    }
+    spent
 }
 
 fn mean<'a>(rows: impl Iterator<Item = &'a [f64]> + Clone) -> Vec<f64> {
@@ -358,6 +503,74 @@ mod tests {
             .optima
             .iter()
             .all(|(_, x)| !whole.evaluate(x).better_than(&out.best)));
+    }
+
+    #[test]
+    fn per_sample_refinement_improves_each_optimum_and_keeps_the_swarm() {
+        let pre = precompute(vec![Phase::SspL; 24]);
+        let window: Vec<usize> = (0..12).collect();
+        let strategy = Strategy::PerSample {
+            iterations_per_sample: 5,
+        };
+        let spec = CostSpec::new(CostObjective::ForceAndTorque);
+        let go = |polish: usize, threads: usize| {
+            let settings = PsoSettings {
+                polish,
+                topology: crate::pso::Topology::Ring,
+                ..settings()
+            };
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            let mut out = pool.install(|| {
+                run(
+                    &pre,
+                    &window,
+                    strategy,
+                    spec,
+                    default_bounds(),
+                    settings,
+                    &mut |_| true,
+                )
+                .unwrap()
+            });
+            out.wall_time = 0.0;
+            out
+        };
+        let (plain, refined) = (go(0, 2), go(2000, 2));
+        // Bit for bit on 1 and 2 threads.
+        assert_eq!(go(2000, 1), refined);
+        // The swarm's run is the same; only the optima are refined after it.
+        assert_eq!(refined.history, plain.history);
+        assert_eq!(refined.iterations, plain.iterations);
+        let (p, r) = (plain.per_sample.unwrap(), refined.per_sample.as_ref().unwrap());
+        let samples = window_samples(&pre, &window).unwrap();
+        for (k, ((pe, _), (re, rx))) in p.optima.iter().zip(&r.optima).enumerate() {
+            // No worse at its sample than the swarm's optimum, and scored there.
+            assert!(!pe.better_than(re), "sample {k}: {pe:?} beats {re:?}");
+            let at_k = objective(&pre, &samples[k..k + 1], &spec);
+            assert_eq!(at_k.evaluate(rx), *re);
+            // No other swarm optimum is better there (the optima are shared).
+            for (_, x) in &p.optima {
+                assert!(!at_k.evaluate(x).better_than(re), "sample {k}");
+            }
+        }
+        // The representative is the refined optima's best on the window.
+        let whole = objective(&pre, &samples, &spec);
+        assert_eq!(refined.x, r.optima[r.representative].1);
+        assert_eq!(whole.evaluate(&refined.x), refined.best);
+        assert!(r
+            .optima
+            .iter()
+            .all(|(_, x)| !whole.evaluate(x).better_than(&refined.best)));
+        // Sharing costs one evaluation per optimum and sample, the polish at most its
+        // budget and one window score per polished optimum.
+        let extra = refined.evaluations - plain.evaluations;
+        assert!(
+            (12 * 12..=12 * 12 + 2000 + POLISHED_OPTIMA).contains(&extra),
+            "{extra}"
+        );
     }
 
     #[test]
