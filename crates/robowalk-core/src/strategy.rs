@@ -11,6 +11,10 @@
 //!    over the whole window by Deb's rules on (violation, J₂). The time budget covers
 //!    the whole run: when it is used up the run stops after the current iteration, with
 //!    the optima of the samples reached (refined; not when the callback stopped it).
+//!    The swarm runs blocks of up to 20 iterations (or about 20 ms) inside the thread
+//!    pool, and the progress callback then sees each of them in turn on the calling
+//!    thread; a stop it asks for gives the run as it was after that iteration, bit for
+//!    bit (the block's later iterations are dropped).
 //! 2. **Whole gait**: one PSO on J₂ over the window.
 //! 3. **Human model in the loop (HMIL)**: one PSO on J₃ over the window.
 
@@ -237,33 +241,66 @@ fn per_sample(
     let mut optima = Vec::with_capacity(samples.len());
     let mut done = 0;
     let mut stop = StopReason::Iterations;
+    let mut evaluations_at_stop = None;
     for k in 0..samples.len() {
         let f = objective(pre, &samples[k..k + 1], &spec);
-        if k == 0 {
-            swarm.evaluate(&f);
-        } else {
-            swarm.reevaluate_personal_bests(&f);
-        }
-        for _ in 0..iterations_per_sample {
-            if settings.merge_after == Some(done) && settings.swarms > 1 {
-                // The forgotten personal bests become the positions, scored anew on
-                // this sample (their last scores may be the previous sample's).
-                swarm.merge();
-                swarm.reevaluate_personal_bests(&f);
+        let mut left = iterations_per_sample;
+        let mut optimum = None;
+        while left > 0 && stop == StopReason::Iterations {
+            // A block of the sample's iterations runs inside the thread pool, with no
+            // hand-over between the calling thread and the pool at each iteration; the
+            // progress callback (which may not leave the calling thread) then sees each
+            // of them in turn, and a stop it asks for takes the run as it was then.
+            let (first, fresh) = (done, left == iterations_per_sample);
+            let (seen, out_of_time) = rayon::scope(|_| {
+                if fresh && k == 0 {
+                    swarm.evaluate(&f);
+                } else if fresh {
+                    swarm.reevaluate_personal_bests(&f);
+                }
+                let block = Instant::now();
+                let mut seen = Vec::with_capacity(left.min(BLOCK_ITERATIONS));
+                let mut done = first;
+                while seen.len() < left {
+                    if settings.merge_after == Some(done) && settings.swarms > 1 {
+                        // The forgotten personal bests become the positions, scored anew
+                        // on this sample (their last scores may be the previous sample's).
+                        swarm.merge();
+                        swarm.reevaluate_personal_bests(&f);
+                    }
+                    swarm.step(&f);
+                    done += 1;
+                    seen.push((swarm.history_entry(), swarm.progress(done, total)));
+                    if settings.out_of_time(start) {
+                        return (seen, true);
+                    }
+                    if seen.len() >= BLOCK_ITERATIONS || block.elapsed().as_secs_f64() >= BLOCK_SECONDS {
+                        break;
+                    }
+                }
+                (seen, false)
+            });
+            left -= seen.len();
+            for (entry, p) in seen {
+                done += 1;
+                let go_on = progress(&p);
+                if !go_on {
+                    // The run as it was after this iteration (the swarm's later
+                    // iterations in the block are dropped).
+                    stop = StopReason::Callback;
+                    optimum = Some((entry.best, entry.x.clone()));
+                    evaluations_at_stop = Some(p.evaluations);
+                }
+                history.push(entry);
+                if !go_on {
+                    break;
+                }
             }
-            swarm.step(&f);
-            done += 1;
-            history.push(swarm.history_entry());
-            if !progress(&swarm.progress(done, total)) {
-                stop = StopReason::Callback;
-                break;
-            }
-            if settings.out_of_time(start) {
+            if stop == StopReason::Iterations && out_of_time {
                 stop = StopReason::TimeBudget;
-                break;
             }
         }
-        optima.push(swarm.best());
+        optima.push(optimum.unwrap_or_else(|| swarm.best()));
         if stop != StopReason::Iterations {
             break;
         }
@@ -316,7 +353,7 @@ fn per_sample(
         x: outcome.optima[representative].1.clone(),
         best: scored[representative],
         history,
-        evaluations: swarm.evaluations + extra + 1,
+        evaluations: evaluations_at_stop.unwrap_or(swarm.evaluations) + extra + 1,
         iterations: done,
         stop,
         wall_time: start.elapsed().as_secs_f64(),
@@ -324,6 +361,13 @@ fn per_sample(
         basins,
     })
 }
+
+/// Strategy 1's swarm runs at most this many iterations in the thread pool before the
+/// progress callback sees them (each in turn, on the calling thread).
+const BLOCK_ITERATIONS: usize = 20;
+/// ... or for at most about this long (s, and one iteration), so the callback (and
+/// Ctrl-C) is heard from at least this often.
+const BLOCK_SECONDS: f64 = 0.02;
 
 /// How many of strategy 1's per-sample optima, the best on the window, are polished.
 pub const POLISHED_OPTIMA: usize = 2;
@@ -571,6 +615,52 @@ mod tests {
             (12 * 12..=12 * 12 + 2000 + POLISHED_OPTIMA).contains(&extra),
             "{extra}"
         );
+    }
+
+    #[test]
+    fn a_callback_stop_inside_a_block_takes_the_run_as_it_was_then() {
+        // The swarm runs a sample's iterations in a block before the callback sees them:
+        // a stop at iteration 7 (the second sample's second) must give the run as it was
+        // after iteration 7, as if the swarm had stopped there.
+        let pre = precompute(vec![Phase::SspL; 24]);
+        let window: Vec<usize> = (0..12).collect();
+        let strategy = Strategy::PerSample {
+            iterations_per_sample: 5,
+        };
+        let spec = CostSpec::new(CostObjective::ForceAndTorque);
+        let go = |stop_at: usize| {
+            let mut seen = Vec::new();
+            let settings = PsoSettings {
+                polish: 500,
+                ..settings()
+            };
+            let out = run(
+                &pre,
+                &window,
+                strategy,
+                spec,
+                default_bounds(),
+                settings,
+                &mut |p| {
+                    seen.push(p.clone());
+                    p.iteration < stop_at
+                },
+            )
+            .unwrap();
+            (out, seen)
+        };
+        let (full, all) = go(usize::MAX);
+        let (out, seen) = go(7);
+        assert_eq!(seen, all[..7]);
+        assert_eq!(out.stop, StopReason::Callback);
+        assert_eq!((out.iterations, out.history.len()), (7, 7));
+        assert_eq!(out.history, full.history[..7]);
+        let ps = out.per_sample.unwrap();
+        assert_eq!(ps.optima.len(), 2);
+        assert_eq!(ps.optima[1], (out.history[6].best, out.history[6].x.clone()));
+        // No refinement after a callback's stop; the evaluations up to iteration 7, then
+        // the window scores of the two optima and of their mean.
+        assert_eq!(out.evaluations, seen[6].evaluations + 2 + 1);
     }
 
     #[test]
