@@ -20,14 +20,15 @@ representative's J₂ within 0.1 % of the best known for at least 99 (measured: 
 every run, refined or not: 185 553.93, from the paper's unrefined PSO (one global
 swarm, seed 75), whose optimum at the 22nd window sample was only a local optimum of
 that sample's J₁ (799.57; the sample's best is 437.58, at L = 0.65 m), close to J₂'s
-optimum (185 549.13, a lower bound for any representative). The refined runs end
-at 185 639.39–185 649 (median 185 639.48), 0.046 % above it: the exact optimum of J₁
-at the 24th window sample, checked on a 401 × 401 (L, r) grid refined five times
-around it at R and θopt on their bounds (J₁ 6 385.0024, J₂ 185 639.395), and no cell of
-a 41⁴ grid of the whole box is better at that sample.
+optimum (185 549.13, a lower bound for any representative). The refined runs (seeds
+0–299) all end at the 24th window sample's optimum, J₂ 185 638.9–185 649.1 (median
+185 639.5), at most 0.051 % above it: the exact optimum of J₁ at that sample (a
+401 × 401 (L, r) grid refined five times around it, R and θopt on their bounds, ends at
+J₁ 6 385.0024, J₂ 185 639.395; no cell of a 41⁴ grid of the whole box is better at that
+sample).
 
-The whole module takes about 25 s on a quiet machine (the 300 runs, straight from the
-core, no analysis).
+The whole module takes about 21 s (the 300 runs, straight from the core, no analysis;
+per-sample's 100 about 7.5 s).
 """
 
 from __future__ import annotations
