@@ -197,3 +197,16 @@ def test_every_strategy_honours_the_time_budget(aug):
         res = rw.optimize(aug, strategy=strategy, particles=20000, time_budget=0.2, progress=False)
         assert res.message.startswith("time budget used up"), (strategy, res.message)
         assert res.wall_time < 0.2 + 0.35, (strategy, res.wall_time)
+
+
+def test_compare_hands_each_result_over_as_soon_as_it_is_ready(model, walk_gait):
+    seen: list[tuple[str, float, int]] = []
+
+    def on_result(name: str, result: rw.OptimizeResult) -> None:
+        seen.append((name, result.fun, len(seen)))
+
+    c = rw.compare(
+        model, walk_gait, particles=40, iterations=5, iterations_per_sample=2, on_result=on_result
+    )
+    assert [s[0] for s in seen] == list(c.results)
+    assert [s[1] for s in seen] == [r.fun for r in c.results.values()]

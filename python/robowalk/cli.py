@@ -1138,30 +1138,37 @@ def _cmd_compare(args: argparse.Namespace) -> int:
         extra["extended"] = True
     if args.time_budget is not None:
         extra["time_budget"] = args.time_budget
-    comparison = robowalk.compare(
-        model,
-        gait,
-        particles=args.particles,
-        iterations=args.iterations,
-        seed=args.seed,
-        p=args.p,
-        window=args.window,
-        progress=not args.quiet,
-        iterations_per_sample=args.iterations_per_sample,
-        strategies=strategies,
-        contact=args.contact,
-        **extra,
-    )
-    leg = _leg_for(comparison.intuitive)
-    settings = _settings(args, grf, strategies=list(strategies))
-    analyses = {"intuitive": comparison.intuitive}
-    analyses.update({name: r.analysis for name, r in comparison.results.items()})
-    markdown = comparison.to_markdown()
-    args.report_tables = [_table6(comparison)]
-    args.report_timings = {
-        f"optimization, {name}": r.wall_time for name, r in comparison.results.items()
-    }
     with _results_folder(args) as tmp:
+
+        def convergence(name: str, result: robowalk.OptimizeResult) -> None:
+            # drawn while the next strategy runs (the summary figures every run draws)
+            fig = plots.convergence(result, bounds=_effective_bounds(args))
+            plots.save(fig, tmp / f"convergence_{name}.png")
+
+        comparison = robowalk.compare(
+            model,
+            gait,
+            particles=args.particles,
+            iterations=args.iterations,
+            seed=args.seed,
+            p=args.p,
+            window=args.window,
+            progress=not args.quiet,
+            iterations_per_sample=args.iterations_per_sample,
+            strategies=strategies,
+            contact=args.contact,
+            on_result=convergence,
+            **extra,
+        )
+        leg = _leg_for(comparison.intuitive)
+        settings = _settings(args, grf, strategies=list(strategies))
+        analyses = {"intuitive": comparison.intuitive}
+        analyses.update({name: r.analysis for name, r in comparison.results.items()})
+        markdown = comparison.to_markdown()
+        args.report_tables = [_table6(comparison)]
+        args.report_timings = {
+            f"optimization, {name}": r.wall_time for name, r in comparison.results.items()
+        }
         _write_comparison(plots, tmp, comparison, analyses, leg, settings, args)
         write_json(
             tmp / "comparison.json",
@@ -1201,10 +1208,8 @@ def _write_comparison(
     ``optimize`` write them)."""
     atomic_write_text(tmp / "table.md", comparison.to_markdown())
     atomic_write_text(tmp / "table.csv", comparison.to_csv())
-    # the summary figures first: they are the ones every run draws
-    for name, result in comparison.results.items():
-        fig = plots.convergence(result, bounds=_effective_bounds(args))
-        plots.save(fig, tmp / f"convergence_{name}.png")
+    # the summary figures first (the convergence figures were handed over as each
+    # strategy ended)
     plots.save(plots.knee_torque(analyses, leg=leg or "left"), tmp / "knee_torque.png")
     _speed_torque(plots, analyses, leg, tmp / "speed_torque.png")
     # per-design figures only with --all-figures ('robowalk plot DIR' draws them later)

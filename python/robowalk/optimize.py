@@ -17,7 +17,7 @@ import time
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -30,6 +30,9 @@ from robowalk.design import Attachment, Design, Device, bounds_arrays
 from robowalk.errors import ConfigError, InfeasibleDesignError, real_number
 from robowalk.gait import Gait
 from robowalk.model import HumanModel
+
+if TYPE_CHECKING:
+    from robowalk.exact_model import ExactModel
 
 __all__ = [
     "STRATEGIES",
@@ -1004,7 +1007,7 @@ def _row(name: str, a: Analysis, result: OptimizeResult | None) -> dict[str, Any
 
 
 def compare(
-    model: HumanModel | None = None,
+    model: HumanModel | ExactModel | None = None,
     gait: Gait | None = None,
     *,
     particles: int = 500,
@@ -1015,6 +1018,7 @@ def compare(
     progress: bool = False,
     iterations_per_sample: int = 20,
     strategies: tuple[str, ...] = tuple(STRATEGIES),
+    on_result: Callable[[str, OptimizeResult], None] | None = None,
     **kwargs: Any,
 ) -> Comparison:
     """Runs the intuitive design and every strategy on the same augmented model.
@@ -1025,10 +1029,11 @@ def compare(
 
     Parameters
     ----------
-    model : HumanModel, optional
-        The user (default: the bundled subject01).
+    model : HumanModel or ExactModel, optional
+        The user (default: the bundled subject01); a 3D ExactModel puts the device on
+        the 3D user (docs/model.md §16.10).
     gait : Gait, optional
-        The walk (default: the bundled walk).
+        The walk (default: the bundled walk; a 3D model needs its own).
     particles : int, default 500
         Swarm size.
     iterations : int, default 80
@@ -1045,6 +1050,10 @@ def compare(
         Strategy 1's iterations at each window sample.
     strategies : tuple of str, optional
         The strategies to run (default: all three, in the paper's order).
+    on_result : callable, optional
+        ``on_result(strategy, result)``, called with each strategy's result as soon as
+        it is ready, before the next strategy runs (the command line starts drawing its
+        convergence figure there).
     **kwargs
         Go to :func:`optimize` (bounds, weights, constraints...); ``device``,
         ``attachment`` and ``contact`` build the shared augmented model.
@@ -1062,7 +1071,10 @@ def compare(
         A strategy finds no design that reaches the user's feet.
     """
     model = model or HumanModel.default()
-    gait = gait or Gait.default(model)
+    if gait is None:
+        if not isinstance(model, HumanModel):
+            raise ConfigError("a 3D model needs its walk: pass gait=Gait.from_opensim(...)")
+        gait = Gait.default(model)
     aug = AugmentedModel(
         model,
         gait,
@@ -1073,8 +1085,9 @@ def compare(
     )
     # The intuitive design is a reference row: reported (NaN) even where it cannot reach.
     intuitive = analyze(aug, design=Design.intuitive(), window=window, require_reachable=False)
-    results = {
-        s: optimize(
+    results = {}
+    for s in strategies:
+        results[s] = optimize(
             aug,
             strategy=s,
             particles=particles,
@@ -1085,8 +1098,8 @@ def compare(
             iterations_per_sample=iterations_per_sample,
             **kwargs,
         )
-        for s in strategies
-    }
+        if on_result is not None:
+            on_result(s, results[s])
     rows = [_row("intuitive", intuitive, None)]
     rows += [_row(name, r.analysis, r) for name, r in results.items()]
     return Comparison(intuitive=intuitive, results=results, rows=rows)
