@@ -38,7 +38,10 @@ for strategy, kw in (
     ("hmil", {"particles": 40, "iterations": 12}),
     ("whole-gait", {"particles": 40, "iterations": 12}),
     ("per-sample", {"particles": 20, "iterations": 1, "iterations_per_sample": 3,
-                    "window": window[:4], "merge_after": 5}),
+                    "window": window[:4], "merge_after": 5, "swarms": 4}),
+    # the default strategy 1: one ring swarm, then the refinement's polish
+    ("per-sample-refined", {"particles": 20, "iterations": 1, "iterations_per_sample": 3,
+                            "window": window[:6], "polish": 2000}),
     ("hmil-extended", {"particles": 30, "iterations": 8, "extended": True}),
     # Every swarm setting: swarms merging mid-run, the ring, the polish.
     ("hmil-merge-polish", {"particles": 40, "iterations": 12, "merge_after": 6,
@@ -47,7 +50,7 @@ for strategy, kw in (
                          "topology": "ring", "merge_after": -1}),
 ):
     name = strategy.removesuffix("-extended").removesuffix("-merge-polish")
-    name = name.removesuffix("-ring")
+    name = name.removesuffix("-ring").removesuffix("-refined")
     r = rw.optimize(aug, strategy=name, seed=7, progress=False, **kw)
     a = r.analysis
     out[strategy] = {
@@ -91,7 +94,18 @@ def by_threads() -> dict[int, dict]:
     return {1: one, 2: two}
 
 
-@pytest.mark.parametrize("key", ["hmil", "whole-gait", "per-sample", "hmil-extended"])
+@pytest.mark.parametrize(
+    "key",
+    [
+        "hmil",
+        "whole-gait",
+        "per-sample",
+        "per-sample-refined",
+        "hmil-extended",
+        "hmil-merge-polish",
+        "whole-gait-ring",
+    ],
+)
 def test_same_seed_same_result_on_1_and_2_threads(by_threads, key: str) -> None:
     one, two = by_threads[1][key], by_threads[2][key]
     assert one["x"] == two["x"]

@@ -14,7 +14,7 @@
 //!
 //! With one subject the objective *is* the single-subject one ([`DesignObjective`]):
 //! every evaluation is that subject's, so [`run`] returns what
-//! [`strategy::run`](crate::strategy::run) returns, bit for bit. With several, the
+//! [`strategy::run`] returns, bit for bit. With several, the
 //! subjects of each batch of particles are scored in parallel (rayon) and combined in
 //! subject order, so the result does not depend on the thread count either.
 
