@@ -309,7 +309,7 @@ class AugmentedModel:
         assert is_exact(model)
         model = cast("ExactModel", model)
         sides = model.sides
-        ankles = [model.joint_of(f"ankle_angle_{side}")[1] for side in ("l", "r")]
+        ankles = self._e_bodies
         o3 = (*map(float, self.o_local), 0.0)
         e3 = (*map(float, self.e_local), 0.0)
         self.core_attachment = {
@@ -360,22 +360,38 @@ class AugmentedModel:
         if design is not None:
             o_local = o_local + np.array([design.o_dx, design.o_dy])
             e_local = e_local + np.array([design.e_dx, 0.0])
+        o = self._point_xy(self.model.sides.pelvis, o_local, q)
+        e = np.stack([self._point_xy(b, e_local, q) for b in self._e_bodies], axis=1)
+        return o, e
+
+    @property
+    def _e_bodies(self) -> tuple[str, str]:
+        """The bodies carrying E: the planar user's feet, a 3D user's tali."""
         if self.is_3d:
             model = cast("ExactModel", self.model)
-            names = model.body_names
-            pelvis, feet = self.core_attachment["pelvis"], self.core_attachment["feet"]
-            point = lambda b, p: model.point_kinematics(names[b], (*p, 0.0), q)[:, 0, :2]  # noqa: E731
-            o = point(pelvis, o_local)
-            e = np.stack([point(f, e_local) for f in feet], axis=1)
-            return o, e
-        planar = cast(HumanModel, self.model)
-        sides = planar.sides
-        o = np.atleast_2d(planar.point_kinematics(sides.pelvis, o_local, q)[..., :2])
-        e = np.stack(
-            [np.atleast_2d(planar.point_kinematics(f, e_local, q)[..., :2]) for f in sides.feet],
+            left, right = (model.joint_of(f"ankle_angle_{side}")[1] for side in ("l", "r"))
+            return left, right
+        return self.model.sides.feet
+
+    def _point_xy(self, body: str, local: np.ndarray, q: np.ndarray) -> np.ndarray:
+        """``(n, 2)``: a point fixed at ``local`` (x, y; z = 0 in a 3D body) in ground x-y."""
+        if self.is_3d:
+            return self.model.point_kinematics(body, (*local, 0.0), q)[:, 0, :2]
+        return np.atleast_2d(self.model.point_kinematics(body, local, q)[..., :2])
+
+    def _planar_poses(self, samples: ArrayLike, bodies: tuple[str, ...]) -> np.ndarray:
+        """``(n, len(bodies), 3)``: each body's origin (x, y) and its angle about ground z
+        (a 3D body's x axis projected onto x-y)."""
+        poses = self.model.body_poses(self.gait.q[np.asarray(samples, dtype=np.int64)])
+        if not self.is_3d:
+            return np.stack([np.atleast_2d(poses[b]) for b in bodies], axis=1)
+        return np.stack(
+            [
+                np.column_stack((p[:, 0, 3], p[:, 1, 3], np.arctan2(p[:, 1, 0], p[:, 0, 0])))
+                for p in (poses[b] for b in bodies)
+            ],
             axis=1,
         )
-        return o, e
 
     def pelvis_angle(self, samples: ArrayLike) -> np.ndarray:
         """The pelvis's angle about ground z at the samples.
@@ -391,11 +407,7 @@ class AugmentedModel:
             ``(n,)`` (rad); for a 3D user, the angle of the pelvis's x axis projected
             onto x-y.
         """
-        q = self.gait.q[np.asarray(samples, dtype=np.int64)]
-        pose = self.model.body_poses(q)[self.model.sides.pelvis]
-        if self.is_3d:
-            return np.arctan2(pose[:, 1, 0], pose[:, 0, 0])
-        return np.atleast_2d(pose)[:, 2]
+        return self._planar_poses(samples, (self.model.sides.pelvis,))[:, 0, 2]
 
     def contact_origins(self, samples: ArrayLike) -> np.ndarray:
         """Where each foot's contact wrench acts (its ``mz`` is about this point).
@@ -412,11 +424,7 @@ class AugmentedModel:
             ankle centres (the feet's origins) of a planar user, the contact bodies'
             origins (the calcanei) of a 3D one.
         """
-        q = self.gait.q[np.asarray(samples, dtype=np.int64)]
-        poses = self.model.body_poses(q)
-        if self.is_3d:
-            return np.stack([poses[f][:, :2, 3] for f in self.model.sides.feet], axis=1)
-        return np.stack([poses[f][:, :2] for f in self.model.sides.feet], axis=1)
+        return self._planar_poses(samples, self.model.sides.feet)[:, :, :2]
 
     @classmethod
     def build(

@@ -302,6 +302,11 @@ fn validate(
             "attachment points must be finite, got {points:?}"
         )));
     }
+    validate_settings(settings)
+}
+
+/// The support fraction in [0, 1] and the device's parameters (every user's check).
+pub(crate) fn validate_settings(settings: &AugmentedSettings) -> Result<()> {
     let p = settings.support_fraction;
     if !(p.is_finite() && (0.0..=1.0).contains(&p)) {
         return Err(Error::Config(format!(

@@ -18,14 +18,16 @@
 
 use super::device::RobotLoads;
 use super::phase::{Phase, LEFT, N_INPUT, RIGHT};
-use super::precompute::{Attachment, AugmentedSettings, Contact, Precompute, ResponseLayout, SampleContext};
+use super::precompute::{
+    validate_settings, Attachment, AugmentedSettings, Contact, Precompute, ResponseLayout, SampleContext,
+};
 use crate::error::{Error, Result};
 use crate::human::batch::States;
 use crate::human::{BodyKinematics, PointKinematics};
 use crate::robot::Chord;
 use crate::spatial::{Transform, Vec2};
 use crate::spatial3::{Force, Vec3};
-use crate::tree::contact::{base_coordinates, solve_contact_in_field};
+use crate::tree::contact::{base_coordinates, solve_contact_with, ContactMap};
 use crate::tree::kinematics::{point_kinematics, update_kinematics};
 use crate::tree::rnea::joint_reaction;
 use crate::tree::{BodyForces, TreeData, TreeModel};
@@ -127,13 +129,7 @@ impl TreeUser {
                 "a 3D user's baseline takes the contact from the dynamics (contact='dynamics')".into(),
             ));
         }
-        let p = settings.support_fraction;
-        if !(p.is_finite() && (0.0..=1.0).contains(&p)) {
-            return Err(Error::Config(format!(
-                "support fraction p = {p} must lie in [0, 1]"
-            )));
-        }
-        settings.device.validate()?;
+        validate_settings(&settings)?;
         let mut data = TreeData::new(&self.model);
         let samples = (0..states.n)
             .map(|k| {
@@ -201,14 +197,11 @@ impl TreeUser {
             },
             ..BodyKinematics::default()
         };
-        let y0 = self.response(
-            data,
-            state,
-            -self.model.gravity,
-            phase,
-            &BodyForces::zeros(self.model.body_count()),
-        )?;
-        let map = self.response_map(data, state[0], phase, &anchors)?;
+        // the contact's map depends on the configuration alone: once for y₀ and M
+        let contact = self.contact_map(data, state[0], phase);
+        let none = BodyForces::zeros(self.model.body_count());
+        let y0 = self.response(data, state, -self.model.gravity, phase, &contact, &none)?;
+        let map = self.response_map(data, state[0], phase, &contact, &anchors)?;
         let knee_rows = self
             .attach
             .knees
@@ -249,6 +242,7 @@ impl TreeUser {
         data: &mut TreeData,
         q: &[f64],
         phase: Phase,
+        contact: &ContactMap,
         anchors: &[[Vec3; 3]; 3],
     ) -> Result<Vec<f64>> {
         let zeros = vec![0.0; self.model.dof()];
@@ -267,12 +261,22 @@ impl TreeUser {
             let at = anchors[which][0];
             loads.per_body[bodies[which]] = Force::new(Vec3::new(0.0, 0.0, w[0]), Vec3::zeros())
                 + Force::at_point(at, Vec3::new(w[1], w[2], 0.0));
-            let column = self.response(data, [q, &zeros, &zeros], Vec3::zeros(), phase, &loads)?;
+            let still = [q, &zeros[..], &zeros[..]];
+            let column = self.response(data, still, Vec3::zeros(), phase, contact, &loads)?;
             for (r, v) in column.iter().enumerate() {
                 map[r * N_INPUT + input] = *v;
             }
         }
         Ok(map)
+    }
+
+    /// The [`ContactMap`] of the phase's stance feet at configuration `q`.
+    pub fn contact_map(&self, data: &mut TreeData, q: &[f64], phase: Phase) -> ContactMap {
+        let feet: Vec<usize> = stance_legs(phase)
+            .iter()
+            .map(|&l| self.attach.contacts[l])
+            .collect();
+        ContactMap::new(&self.model, data, q, &feet)
     }
 
     /// The user's response `y` at one state with the ground accelerating at `a_ground`
@@ -284,17 +288,11 @@ impl TreeUser {
         state: [&[f64]; 3],
         a_ground: Vec3,
         phase: Phase,
+        contact: &ContactMap,
         loads: &BodyForces,
     ) -> Result<Vec<f64>> {
-        let c = self.attach.contacts;
-        let legs: &[usize] = match phase {
-            Phase::SspL => &[LEFT],
-            Phase::SspR => &[RIGHT],
-            Phase::Dsp => &[LEFT, RIGHT],
-            Phase::Flight => &[],
-        };
-        let feet: Vec<usize> = legs.iter().map(|&l| c[l]).collect();
-        let sol = solve_contact_in_field(&self.model, data, state, a_ground, loads, &feet, &self.base)?;
+        let legs = stance_legs(phase);
+        let sol = solve_contact_with(&self.model, data, state, a_ground, loads, contact, &self.base)?;
         let mut y = vec![0.0; self.layout.len()];
         for (r, &coord) in self.layout.actuated.iter().enumerate() {
             y[r] = sol.tau[coord];
@@ -335,7 +333,18 @@ impl TreeUser {
         for ((&b, f), [p, _, _]) in bodies.iter().zip(forces).zip(anchors) {
             ext.per_body[b] += Force::at_point(p, Vec3::new(f.x, f.y, 0.0));
         }
-        self.response(data, state, -self.model.gravity, ctx.phase, &ext)
+        let contact = self.contact_map(data, state[0], ctx.phase);
+        self.response(data, state, -self.model.gravity, ctx.phase, &contact, &ext)
+    }
+}
+
+/// The legs on the ground in a phase (left first).
+fn stance_legs(phase: Phase) -> &'static [usize] {
+    match phase {
+        Phase::SspL => &[LEFT],
+        Phase::SspR => &[RIGHT],
+        Phase::Dsp => &[LEFT, RIGHT],
+        Phase::Flight => &[],
     }
 }
 

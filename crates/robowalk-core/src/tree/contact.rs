@@ -89,30 +89,70 @@ pub fn solve_contact_in_field(
     feet: &[usize],
     base: &[usize],
 ) -> Result<ContactSolution> {
-    let [q, qd, qdd] = state;
+    let map = ContactMap::new(model, data, state[0], feet);
+    solve_contact_with(model, data, state, a_ground, loads, &map, base)
+}
+
+/// What the contact solve needs of a configuration alone: the feet on the ground, their
+/// origins in ground and `G`. Built once, it serves every load and field at that `q`
+/// (the augmented model's baseline and its map's nine inputs).
+#[derive(Clone, Debug)]
+pub struct ContactMap {
+    feet: Vec<usize>,
+    origins: Vec<Vec3>,
+    g: DMatrix<f64>,
+}
+
+impl ContactMap {
+    /// The map of `feet` (none, one or two bodies) at configuration `q`.
+    pub fn new(model: &TreeModel, data: &mut TreeData, q: &[f64], feet: &[usize]) -> ContactMap {
+        if feet.is_empty() {
+            return ContactMap {
+                feet: Vec::new(),
+                origins: Vec::new(),
+                g: DMatrix::zeros(model.dof(), 0),
+            };
+        }
+        let zeros = vec![0.0; model.dof()];
+        super::kinematics::update_kinematics(model, data, q, &zeros, &zeros);
+        let origins: Vec<Vec3> = feet.iter().map(|&f| body_pose(model, data, f).p).collect();
+        let g = wrench_map(model, data, q, feet, &origins);
+        ContactMap {
+            feet: feet.to_vec(),
+            origins,
+            g,
+        }
+    }
+}
+
+/// [`solve_contact_in_field`] with the configuration's [`ContactMap`] given (`state[0]`
+/// must be the `q` it was built at).
+pub fn solve_contact_with(
+    model: &TreeModel,
+    data: &mut TreeData,
+    state: [&[f64]; 3],
+    a_ground: Vec3,
+    loads: &BodyForces,
+    map: &ContactMap,
+    base: &[usize],
+) -> Result<ContactSolution> {
     rnea_in_field(model, data, state, a_ground, Some(loads));
-    if feet.is_empty() {
+    if map.feet.is_empty() {
         return Ok(ContactSolution {
             tau: data.tau.clone(),
             wrenches: Vec::new(),
         });
     }
-    let tau0 = data.tau.clone();
-    let origins: Vec<Vec3> = feet.iter().map(|&f| body_pose(model, data, f).p).collect();
-    let g = wrench_map(model, data, q, feet, &origins);
-    let wrench = base_solve(&g, &tau0, base, feet.len())?;
-    let mut applied = loads.clone();
-    let wrenches: Vec<Force> = (0..feet.len())
-        .map(|k| {
-            let w = &wrench[6 * k..6 * k + 6];
-            Force::new(Vec3::new(w[0], w[1], w[2]), Vec3::new(w[3], w[4], w[5]))
-        })
+    let wrench = base_solve(&map.g, &data.tau, base, map.feet.len())?;
+    let wrenches: Vec<Force> = wrench
+        .chunks_exact(6)
+        .map(|w| Force::new(Vec3::new(w[0], w[1], w[2]), Vec3::new(w[3], w[4], w[5])))
         .collect();
-    for ((&foot, origin), w) in feet.iter().zip(&origins).zip(&wrenches) {
-        let at_ground_origin = Pose::translation(*origin).force_to_parent(w);
-        applied.per_body[foot] += at_ground_origin;
+    let mut applied = loads.clone();
+    for ((&foot, origin), w) in map.feet.iter().zip(&map.origins).zip(&wrenches) {
+        applied.per_body[foot] += Pose::translation(*origin).force_to_parent(w);
     }
-    rnea_in_field(model, data, [q, qd, qdd], a_ground, Some(&applied));
+    rnea_in_field(model, data, state, a_ground, Some(&applied));
     Ok(ContactSolution {
         tau: data.tau.clone(),
         wrenches,
