@@ -144,7 +144,25 @@ def _init_worker(parent: int) -> None:
         plt.switch_backend("Agg")  # never a window, whatever the parent used
     else:
         matplotlib.use("Agg")
+        _skip_setter_docstrings()
     import robowalk.plots  # noqa: F401  (imported once per worker, before any figure)
+
+
+def _skip_setter_docstrings() -> None:
+    """Before pyplot's import, in a worker: matplotlib writes every Artist subclass's
+    ``set`` docstring (a table of all its setters, ``matplotlib.artist.kwdoc``) as the
+    class is defined, a sixth to a quarter of its import's CPU time here. A worker
+    never reads a docstring, so it gets an empty one; nothing drawn depends on it."""
+    try:
+        import matplotlib.artist as mpl_artist
+    except ImportError:  # pragma: no cover - matplotlib is a dependency
+        return
+
+    def no_table(artist: Any) -> str:
+        return ""
+
+    if callable(getattr(mpl_artist, "kwdoc", None)):
+        mpl_artist.kwdoc = no_table
 
 
 def _draw_in_worker(spec: FigureSpec) -> tuple[bool, Any]:
