@@ -26,13 +26,13 @@ def subject01() -> robowalk.HumanModel:
 @pytest.fixture(scope="session")
 def subject01_ideal() -> robowalk.HumanModel:
     """subject01_ideal.osim: the same model written with constant knee centres."""
-    return robowalk.HumanModel.from_osim(datasets.path("subject01_ideal.osim"))
+    return robowalk.HumanModel.from_osim(datasets.path("subject01_ideal.osim"), joints="ideal")
 
 
 @pytest.fixture(scope="session")
 def generic() -> robowalk.HumanModel:
     """The generic gait10dof18musc.osim (75.16 kg, the paper's Table 1 model)."""
-    return robowalk.HumanModel.from_osim(datasets.GENERIC_MODEL)
+    return robowalk.HumanModel.from_osim(datasets.GENERIC_MODEL, joints="ideal")
 
 
 @pytest.fixture(scope="session")

@@ -9,6 +9,7 @@ dynamics (the stance foot's 6-D wrench, the minimum-norm split in double support
 
 from __future__ import annotations
 
+import json
 import os
 import subprocess
 import sys
@@ -43,10 +44,11 @@ def _designs(n: int) -> list[rw.Design]:
     ]
 
 
-@pytest.mark.parametrize("window", ["SSP_L", "SSP_R", "DSP"])
-def test_fast_path_equals_slow_path_on_the_3d_walk(aug, window):
+def _reachable_where_fast_equals_slow(aug: rw.AugmentedModel, window: str, n: int) -> int:
+    """Checks the fast path against the slow one to 1e-9 on ``n`` designs; the number
+    of (design, sample) pairs the robot reached."""
     checked = 0
-    for design in _designs(6):
+    for design in _designs(n):
         fast = rw.analyze(aug, design, window=window, require_reachable=False)
         slow = rw.analyze(aug, design, window=window, slow=True, require_reachable=False)
         for name in ("joint_torques", "contact_wrench", "knee_force_vector"):
@@ -55,7 +57,12 @@ def test_fast_path_equals_slow_path_on_the_3d_walk(aug, window):
             scale = 1.0 + np.abs(b[ok]).max()
             assert np.abs(a[ok] - b[ok]).max() <= 1e-9 * scale, name
         checked += int(fast.reachable.sum())
-    assert checked > 50
+    return checked
+
+
+@pytest.mark.parametrize("window", ["SSP_L", "SSP_R", "DSP"])
+def test_fast_path_equals_slow_path_on_the_3d_walk(aug, window):
+    assert _reachable_where_fast_equals_slow(aug, window, 6) > 50
 
 
 def test_without_the_robot_the_response_is_the_contact_solved_inverse_dynamics(model, gait, aug):
@@ -140,3 +147,79 @@ def test_the_device_acts_on_rajagopals_walker_knees():
         scale = 1.0 + np.abs(slow.joint_torques[ok]).max()
         assert np.abs(fast.joint_torques[ok] - slow.joint_torques[ok]).max() < 1e-9 * scale
     assert rw.optimize(aug, strategy="hmil", window="SSP_R", seed=0, iterations=10).violation == 0
+
+
+# -- a planar model read exactly (the default of HumanModel.from_osim and --model) ------
+
+
+@pytest.fixture(scope="module")
+def planar_exact() -> tuple[rw.ExactModel, rw.Gait, rw.AugmentedModel]:
+    model = rw.HumanModel.from_osim(datasets.DEFAULT_MODEL)
+    gait = rw.Gait.from_opensim(datasets.WALK_MOTION, datasets.WALK_GRF, model=model)
+    return model, gait, rw.AugmentedModel(model, gait)
+
+
+def test_from_osim_reads_exact_joints_by_default_and_ideal_on_request():
+    exact = rw.HumanModel.from_osim(datasets.DEFAULT_MODEL)
+    ideal = rw.HumanModel.from_osim(datasets.DEFAULT_MODEL, joints="ideal")
+    assert isinstance(exact, rw.ExactModel) and isinstance(ideal, rw.HumanModel)
+    assert exact.coordinate_names == ideal.coordinate_names
+    # the paper's model is the ideal reduction of the bundled file
+    assert rw.HumanModel.default().spec == ideal.spec
+    with pytest.raises(rw.ConfigError, match="joints='ideal'"):
+        rw.HumanModel.from_osim(datasets.DEFAULT_MODEL, height=1.8)
+    with pytest.raises(rw.ConfigError, match="expected 'exact' or 'ideal'"):
+        rw.HumanModel.from_osim(datasets.DEFAULT_MODEL, joints="spline")
+
+
+@pytest.mark.parametrize("window", ["SSP_L", "SSP_R", "DSP"])
+def test_fast_path_equals_slow_path_on_the_planar_exact_user(planar_exact, window):
+    assert _reachable_where_fast_equals_slow(planar_exact[2], window, 4) > 20
+
+
+def test_the_planar_exact_user_is_balanced_by_its_three_base_residuals(planar_exact):
+    model, gait, aug = planar_exact
+    a = rw.analyze(aug, rw.Design(0.55, 0.55, 0.2, 30.0))
+    idx = a.window
+    tau, wrenches = model.contact_solve(gait.q[idx], gait.qd[idx], gait.qdd[idx], gait.phase[idx])
+    # the base rows are balanced; the wrench lies in the sagittal plane
+    for name in ("pelvis_tilt", "pelvis_tx", "pelvis_ty"):
+        assert np.abs(tau[:, model.coordinate_index(name)]).max() < 1e-8 * model.weight
+    assert np.abs(wrenches[..., [0, 1, 5]]).max() < 1e-9 * model.weight
+    columns = [model.coordinate_index(n) for n in a.joint_torque_names]
+    np.testing.assert_allclose(a.joint_torques_without, tau[:, columns], rtol=0, atol=1e-9)
+    ok = a.reachable
+    np.testing.assert_allclose(a.seat_force[ok, 1], 0.33 * aug.weight, rtol=1e-9)
+    added = (a.contact_wrench - a.contact_wrench_without)[ok][:, :, :2].sum(axis=1)
+    np.testing.assert_allclose(
+        added, -(a.seat_force[ok] + a.ankle_force[ok].sum(axis=1)), atol=1e-8 * aug.weight
+    )
+    # the spline knee's moving centre against the ideal knee: close, not equal
+    ideal = rw.analyze(rw.HumanModel.default(), gait, rw.Design(0.55, 0.55, 0.2, 30.0))
+    diff = np.abs(a.knee_torque_without - ideal.knee_torque_without)
+    assert 0.1 < np.nanmax(diff) < 10.0
+
+
+def test_the_command_line_reads_a_given_model_exactly(tmp_path):
+    mine = tmp_path / "my_subject.osim"
+    mine.write_bytes(Path(datasets.DEFAULT_MODEL).read_bytes())
+    env = {**os.environ, "MPLBACKEND": "Agg"}
+    runs = {}
+    for flags in ((), ("--joints", "ideal")):
+        out = tmp_path / f"out{len(runs)}"
+        cmd = [sys.executable, "-m", "robowalk", "analyze", "--model", str(mine)]
+        cmd += [*flags, "--out", str(out), "--no-figures"]
+        run = subprocess.run(cmd, capture_output=True, text=True, env=env)
+        assert run.returncode == 0, run.stderr
+        runs[flags] = (run.stderr, (out / "summary.json").read_text())
+    assert "read with its exact joints" in runs[()][0]
+    assert "read with its exact joints" not in runs[("--joints", "ideal")][0]
+    # --joints ideal on a copy of the bundled file is the paper's model
+    design = rw.Design(0.55, 0.55, 0.2, 30.0)
+    paper = rw.analyze(rw.HumanModel.default(), rw.Gait.default(), design).summary()
+    ideal = json.loads(runs[("--joints", "ideal")][1])
+    exact = json.loads(runs[()][1])
+    key = "mean_knee_torque_left"
+    assert ideal["L"] == design.L and exact["L"] == design.L
+    assert ideal[key] == pytest.approx(paper[key], rel=1e-12)
+    assert exact[key] != pytest.approx(paper[key], rel=1e-3)

@@ -223,7 +223,7 @@ def test_cli_warns_when_the_bundled_model_reads_another_motion(tmp_path, capsys)
 
 def test_the_sagittal_reduction_of_a_planar_model_is_the_planar_readers_model():
     reduced = robowalk.ExactModel.from_osim(datasets.DEFAULT_MODEL).sagittal()
-    planar = robowalk.HumanModel.from_osim(datasets.DEFAULT_MODEL)
+    planar = robowalk.HumanModel.from_osim(datasets.DEFAULT_MODEL, joints="ideal")
     assert reduced.coordinate_names == planar.coordinate_names
     gait = robowalk.Gait.default(planar)
     ours = reduced.inverse_dynamics(gait.q, gait.qd, gait.qdd, gait.loads)
@@ -259,7 +259,9 @@ def test_the_command_line_runs_the_device_on_the_3d_user(tmp_path, capsys):
     argv = ["analyze", *files, "--grf", str(datasets.WALK3D_GRF), "--out", str(out)]
     assert cli.main(argv) == 0
     captured = capsys.readouterr()
-    assert "the device acts on the 3D user" in captured.err
+    assert (
+        "read with its exact joints (23 coordinates): the device acts on this user" in captured.err
+    )
     assert "window SSP_R: the trial cuts the left single support" in captured.err
     assert "27 of 27 reachable" in captured.out
     summary = json.loads((out / "summary.json").read_text())

@@ -53,7 +53,7 @@ def test_model(capsys, model: robowalk.HumanModel) -> None:
 def test_refused_model_says_why(capsys, name: str) -> None:
     path = BAD / name
     with pytest.raises(robowalk.RobowalkError) as refused:
-        robowalk.HumanModel.from_osim(path)
+        robowalk.HumanModel.from_osim(path, joints="ideal")
     code, out, err = run(capsys, "info", str(path))
     assert code == 2, "a file robowalk cannot use exits 2"
     assert err == ""

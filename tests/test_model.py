@@ -298,7 +298,9 @@ def test_spline_knee_file_and_ideal_knee_file_give_the_same_model(subject01, sub
 
 
 def test_generic_model_reads_the_same_ideal_knee_as_its_ideal_file(generic):
-    ideal = robowalk.HumanModel.from_osim(datasets.path("gait10dof18musc_ideal.osim"))
+    ideal = robowalk.HumanModel.from_osim(
+        datasets.path("gait10dof18musc_ideal.osim"), joints="ideal"
+    )
     assert np.allclose(generic._core.joint_placements, ideal._core.joint_placements, atol=1e-15)
     knee = generic._core.joint_placements[generic._core.joint_names.index("knee_r")]
     assert knee[1:3] == pytest.approx((-0.0045, -0.3958), abs=5e-5)  # docs/model.md §1

@@ -48,7 +48,7 @@ OSIM_CASES = runpy.run_path(str(BAD / "manifest_osim.py"))["CASES"]
     ("filename", "cls", "fragment"), OSIM_CASES, ids=[c[0] for c in OSIM_CASES]
 )
 def test_osim_corpus_builds_or_fails_cleanly(filename: str, cls: str | None, fragment: str):
-    result = outcome(lambda: rw.HumanModel.from_osim(BAD / filename))
+    result = outcome(lambda: rw.HumanModel.from_osim(BAD / filename, joints="ideal"))
     if cls is None:
         assert isinstance(result, rw.HumanModel), result
         q = np.zeros(result.dof)
@@ -287,7 +287,7 @@ def test_mutated_osim_builds_or_fails_cleanly(which: str, data: st.DataObject) -
     text = _mutate_text(_SMALL_OSIM if which == "small" else _BIG_OSIM, data)
     with tempfile.TemporaryDirectory() as folder:
         path = _write(Path(folder), "model.osim", text)
-        result = outcome(lambda: rw.HumanModel.from_osim(path))
+        result = outcome(lambda: rw.HumanModel.from_osim(path, joints="ideal"))
     event(type(result).__name__)
     if isinstance(result, errors.RobowalkError):
         assert isinstance(result, errors.ModelError), repr(result)
@@ -526,7 +526,7 @@ _BOMB = """<?xml version="1.0"?>
 @pytest.mark.parametrize(
     ("root", "read", "cls"),
     [
-        ("Model", lambda p: rw.HumanModel.from_osim(p), errors.ModelFileError),
+        ("Model", lambda p: rw.HumanModel.from_osim(p, joints="ideal"), errors.ModelFileError),
         ("ExternalLoads", lambda p: rw.io.loads.read_external_loads(p), errors.LoadsFileError),
     ],
 )

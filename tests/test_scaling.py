@@ -23,7 +23,7 @@ SIZES = ((1.1, 85.0), (0.9, 55.0), (1.0, 72.6))
 
 @pytest.fixture(scope="module")
 def model() -> robowalk.HumanModel:
-    return robowalk.HumanModel.from_osim(datasets.path("subject01_ideal.osim"))
+    return robowalk.HumanModel.from_osim(datasets.path("subject01_ideal.osim"), joints="ideal")
 
 
 @pytest.fixture(scope="module")
@@ -68,7 +68,7 @@ def _opensim_scale(source: str, factor: float, mass: float, out: str) -> None:
 def test_scaled_equals_opensims_scale_tool(model, tmp_path, factor, mass):
     out = tmp_path / "scaled.osim"
     _opensim_scale(str(datasets.path("subject01_ideal.osim")), factor, mass, str(out))
-    reference = robowalk.HumanModel.from_osim(out)
+    reference = robowalk.HumanModel.from_osim(out, joints="ideal")
     ours = model.scaled(height=model.height * factor, mass=mass)
     assert ours.total_mass == pytest.approx(reference.total_mass, rel=1e-13)
     q, qd, qdd = _states()
@@ -98,12 +98,12 @@ def test_identity_reproduces_the_model(model):
 def test_height_estimate_and_stated_height(model):
     # subject01's Top.Head marker in the default pose, above the lowest toe point
     assert model.height == pytest.approx(1.7788, abs=1e-4)
-    generic = robowalk.HumanModel.from_osim(datasets.GENERIC_MODEL)  # no markers
+    generic = robowalk.HumanModel.from_osim(datasets.GENERIC_MODEL, joints="ideal")  # no markers
     q = np.zeros(generic.dof)
     hip = generic.body_poses(q)["femur_r"][1]
     floor = min(generic.point_kinematics(f, (0, 0), q)[1] for f in ("calcn_r", "toes_r"))
     assert generic.height == pytest.approx((hip - floor) / 0.530, rel=1e-12)
-    stated = robowalk.HumanModel.from_osim(datasets.DEFAULT_MODEL, height=1.80)
+    stated = robowalk.HumanModel.from_osim(datasets.DEFAULT_MODEL, joints="ideal", height=1.80)
     assert stated.height == 1.80
     half = stated.scaled(height=0.90)
     assert half.height == 0.90

@@ -91,7 +91,7 @@ class Rig:
     """An OpenSim model with its state and solver, driven in our coordinate order."""
 
     def __init__(self, path, support: bool = False):
-        self.ours = robowalk.HumanModel.from_osim(path)
+        self.ours = robowalk.HumanModel.from_osim(path, joints="ideal")
         self.model = osim.Model(str(path))
         if support:  # a constant OpenSim PrescribedForce on the right heel (see SUPPORT)
             self.model.addForce(_prescribed_support(self.model))

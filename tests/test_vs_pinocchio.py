@@ -188,7 +188,7 @@ CASES = {
 
 def _make_case(label: str) -> Case:
     builder, pin_file, our_file = CASES[label]
-    ours = robowalk.HumanModel.from_osim(datasets.path(our_file))
+    ours = robowalk.HumanModel.from_osim(datasets.path(our_file), joints="ideal")
     build = _from_core if builder == "core" else _from_opensim
     pm, frames = build(ours if builder == "core" else datasets.path(pin_file))
     names = [pm.names[j] for j in range(pm.njoints)]

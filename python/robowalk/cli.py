@@ -297,11 +297,25 @@ def _common(parser: argparse.ArgumentParser, command: str) -> None:
         metavar="PATH",
         type=Path,
         default=datasets.DEFAULT_MODEL,
-        help="OpenSim model (.osim): a planar model (PinJoints about z, a planar "
-        "ground-pelvis joint) is read in the paper's planar form; a 3D one (gait2354, "
-        "Rajagopal, ...) exactly, the device then acting on the 3D user; default: the "
-        "bundled subject01.osim (gait10dof18musc scaled to the walk's subject, 72.6 kg)",
+        help="OpenSim model (.osim), read as OpenSim builds it (see --joints); default: "
+        "the bundled subject01.osim (gait10dof18musc scaled to the walk's subject, "
+        "72.6 kg)",
     )
+    if command == "id":
+        joints_help = (
+            "how the model's joints are read: 'exact' as OpenSim builds them (3D, "
+            "spline-coupled knees, any lower-body model: gait2354/2392, Rajagopal, Hamner) "
+            "or 'ideal', the paper's planar reduction (ideal knees) (default: exact)"
+        )
+    else:
+        joints_help = (
+            "how the model's joints are read: 'exact' as OpenSim builds them (planar or "
+            "3D, spline-coupled knees; the device acts on that user, its ground contact "
+            "from the dynamics, docs/model.md §16.10) or 'ideal', the paper's planar form "
+            "(ideal knees; the sagittal reduction of a 3D model, §16.8); default: exact "
+            "for a --model you give, ideal for the bundled paper model"
+        )
+    group.add_argument("--joints", choices=("exact", "ideal"), default=None, help=joints_help)
     group.add_argument(
         "--motion",
         metavar="PATH",
@@ -479,14 +493,6 @@ def build_parser() -> argparse.ArgumentParser:
         "with --joints ideal)",
     )
     p.add_argument(
-        "--joints",
-        choices=("exact", "ideal"),
-        default="exact",
-        help="how the model's joints are read: 'exact' as OpenSim builds them (3D, "
-        "spline-coupled knees, any lower-body model: gait2354/2392, Rajagopal, Hamner) or "
-        "'ideal', the paper's planar reduction (ideal knees) (default: %(default)s)",
-    )
-    p.add_argument(
         "--setup",
         metavar="XML",
         type=Path,
@@ -656,7 +662,7 @@ def _load(
     # Refuse a dangerous --out before any work is done (and again before writing).
     args.input_files = _input_files(args)
     check_output_folder(args.out, inputs=args.input_files, force=args.force)
-    model = _device_model(args.model)
+    model = _device_model(args.model, args.joints)
     grf = _grf_path(args)
     gait = robowalk.Gait.from_opensim(args.motion, grf, model=model, lowpass_hz=args.lowpass)
     _warn_if_default_model(args)
@@ -789,6 +795,7 @@ def _window_line(a: robowalk.Analysis, window: Any) -> str:
 
 def _id_inputs(args: argparse.Namespace) -> tuple[Any, Any, Any, Path | None, str]:
     """The model, gait, result, GRF path and output file name of ``robowalk id``."""
+    args.joints = args.joints or "exact"
     if args.setup is not None:
         given = [
             flag
@@ -843,7 +850,7 @@ def _read_model(path: Path) -> robowalk.HumanModel | robowalk.ExactModel:
     """The planar reader's model of a file, or, for a 3D model it refuses, the exact one
     (the planar reader's error when neither reads it)."""
     try:
-        return robowalk.HumanModel.from_osim(path)
+        return robowalk.HumanModel.from_osim(path, joints="ideal")
     except robowalk.ModelFileError as planar_error:
         try:
             return robowalk.ExactModel.from_osim(path)
@@ -867,17 +874,22 @@ def _planar_model(path: Path) -> robowalk.HumanModel:
     return model
 
 
-def _device_model(path: Path) -> robowalk.HumanModel | robowalk.ExactModel:
-    """The user the device acts on: the planar reader's model of a planar file, or, for
-    a 3D model it refuses, the exact 3D model itself (docs/model.md §16.10; with a note)."""
-    model = _read_model(path)
-    if isinstance(model, robowalk.ExactModel):
-        print(
-            f"{PROG}: note: {Path(path).name} is a 3D model ({model.dof} coordinates): the "
-            "device acts on the 3D user, its ground contact from the 3D dynamics "
-            "(docs/model.md §16.10)",
-            file=sys.stderr,
-        )
+def _device_model(path: Path, joints: str | None) -> robowalk.HumanModel | robowalk.ExactModel:
+    """The user the device acts on: the file read exactly (``joints`` ``"exact"``, the
+    default for any file but the bundled paper model), the device on that user
+    (docs/model.md §16.10, with a note); or its planar reduction (``"ideal"``, the
+    default for the bundled model)."""
+    if joints is None:
+        joints = "ideal" if _same_file(path, datasets.DEFAULT_MODEL) else "exact"
+    if joints == "ideal":
+        return _planar_model(path)
+    model = robowalk.ExactModel.from_osim(path)
+    print(
+        f"{PROG}: note: {Path(path).name} read with its exact joints ({model.dof} "
+        "coordinates): the device acts on this user, its ground contact from the "
+        "dynamics (docs/model.md §16.10; --joints ideal for the paper's planar form)",
+        file=sys.stderr,
+    )
     return model
 
 
@@ -1857,11 +1869,14 @@ def _device_info(exact: robowalk.ExactModel) -> dict[str, Any]:
         for side in ("l", "r"):
             exact.joint_of(f"ankle_angle_{side}")
         root = next(j for j in exact.spec.joints if j.parent == -1)
-        base = {a.coordinate for a in root.axes if a.coordinate >= 0}
-        if len(base) != 6:
+        moving = [a for a in root.axes if a.coordinate >= 0]
+        base = {a.coordinate for a in moving}
+        planar = len(moving) == 3 and sum(a.kind == "rotation" for a in moving) == 1
+        if len(base) != 6 and not planar:
             raise robowalk.ConfigError(
                 f"joint {root.name!r} between ground and {sides.pelvis!r} has {len(base)} "
-                "coordinates; the 3D user's contact solve needs six (a floating base)"
+                "coordinates; the contact solve needs six (a floating base) or a planar "
+                "base (one rotation, two translations)"
             )
     except (robowalk.RobowalkError, StopIteration) as e:
         return {"usable": False, "why": str(e) or "no joint to ground"}
@@ -1884,7 +1899,7 @@ def _model_info(path: Path) -> dict[str, Any]:
     info: dict[str, Any] = {"kind": "model", "declared": _declared(path)}
     info["exact"] = _exact_info(path)
     try:
-        model = robowalk.HumanModel.from_osim(path)
+        model = robowalk.HumanModel.from_osim(path, joints="ideal")
     except _Error as e:
         info.update({"accepted": False, "refused": str(e)})
         return info
@@ -2037,17 +2052,17 @@ def _info_lines(info: Mapping[str, Any]) -> list[str]:
             lines.extend(f"    note: {n}" for n in exact["notes"])
         elif exact:
             lines.append(f"  REFUSED with exact joints: {exact['refused']}")
+        device = exact.get("device") or {}
+        if device.get("usable"):
+            lines.append(
+                "  analyze/optimize/compare/animate --model: the device acts on this user "
+                f"with exact joints (docs/model.md §16.10; knees {', '.join(device['knees'])}, "
+                f"on the ground {', '.join(device['contacts'])})"
+            )
+        elif device:
+            lines.append(f"  the device cannot act on it with exact joints: {device['why']}")
         if not info["accepted"]:
             lines.append(f"  REFUSED by robowalk's planar reader: {info['refused']}")
-            device = exact.get("device") or {}
-            if device.get("usable"):
-                lines.append(
-                    "  analyze/optimize/compare/animate: the device acts on the 3D user "
-                    f"(docs/model.md §16.10; knees {', '.join(device['knees'])}, on the ground "
-                    f"{', '.join(device['contacts'])})"
-                )
-            elif device:
-                lines.append(f"  the device cannot act on it as a 3D user: {device['why']}")
             sagittal = exact.get("sagittal") or {}
             if sagittal.get("usable"):
                 lines.append(
@@ -2057,6 +2072,7 @@ def _info_lines(info: Mapping[str, Any]) -> list[str]:
             elif sagittal:
                 lines.append(f"  its sagittal reduction cannot carry the device: {sagittal['why']}")
             return lines
+        lines.append("  with --joints ideal (the paper's planar form, ideal knees):")
         lines.append(
             f"  {info['name']}: mass {info['mass_kg']:.3f} kg, weight {info['weight_N']:.1f} N "
             f"(gravity {info['gravity_m_s2'][0]:g}, {info['gravity_m_s2'][1]:g} m/s²)"

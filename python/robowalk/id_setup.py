@@ -214,7 +214,7 @@ def _model(path: Path, joints: str) -> HumanModel | ExactModel:
         return ExactModel.from_osim(path)
     if joints == "ideal":
         try:
-            return HumanModel.from_osim(path)
+            return HumanModel.from_osim(path, joints="ideal")
         except ModelFileError as planar_error:  # a 3D model: its sagittal reduction
             try:
                 return ExactModel.from_osim(path).sagittal()

@@ -19,6 +19,7 @@ import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import cached_property
+from typing import TYPE_CHECKING, Literal, overload
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -28,6 +29,9 @@ from robowalk._arrays import read_only
 from robowalk.errors import ConfigError, GaitDataError, ModelFileError, real_array, real_number
 from robowalk.io.osim import read_osim
 from robowalk.model_spec import ModelSpec
+
+if TYPE_CHECKING:
+    from robowalk.exact_model import ExactModel
 
 __all__ = ["HumanModel", "PointLoad", "Sides"]
 
@@ -204,51 +208,104 @@ class HumanModel(_StateArrays):
 
     # -- construction ---------------------------------------------------------------
 
+    @overload
     @classmethod
-    def from_osim(cls, path: str | os.PathLike[str], *, height: float | None = None) -> HumanModel:
-        """Loads an OpenSim ``.osim`` model (the planar subset; docs/model.md §1).
+    def from_osim(
+        cls,
+        path: str | os.PathLike[str],
+        *,
+        joints: Literal["exact"] = ...,
+        height: None = None,
+    ) -> ExactModel: ...
 
-        Welded bodies (talus + calcn + toes) become one foot; a CustomJoint knee whose
-        translations follow the knee angle becomes an ideal revolute knee at the
-        translations' value at knee angle 0.
+    @overload
+    @classmethod
+    def from_osim(
+        cls,
+        path: str | os.PathLike[str],
+        *,
+        joints: Literal["ideal"],
+        height: float | None = None,
+    ) -> HumanModel: ...
+
+    @classmethod
+    def from_osim(
+        cls,
+        path: str | os.PathLike[str],
+        *,
+        joints: str = "exact",
+        height: float | None = None,
+    ) -> HumanModel | ExactModel:
+        """Loads an OpenSim ``.osim`` model, by default as OpenSim builds it.
+
+        With ``joints="exact"`` (the default) the file is read as OpenSim sees it: an
+        :class:`~robowalk.ExactModel` with every joint's SpatialTransform (spline-coupled
+        knees, offset frames, 3D bodies; docs/model.md §14, §16), whose inverse dynamics
+        is OpenSim's to round-off. It takes the device as the planar model does
+        (:class:`~robowalk.AugmentedModel`, :func:`~robowalk.optimize`, ...; §16.10).
+
+        With ``joints="ideal"`` it is reduced to the paper's planar form (docs/model.md
+        §1): welded bodies (talus + calcn + toes) become one foot; a CustomJoint knee
+        whose translations follow the knee angle becomes an ideal revolute knee at the
+        translations' value at knee angle 0. :meth:`default` is that reduction of the
+        bundled subject01.
 
         Parameters
         ----------
         path : str or os.PathLike
             The ``.osim`` file (OpenSim 4.x).
+        joints : {"exact", "ideal"}, default "exact"
+            How the joints are read (above).
         height : float, optional
-            The subject's standing height (m), if known; otherwise :attr:`height` is
-            estimated from the model's geometry (docs/population.md §1).
+            With ``joints="ideal"``: the subject's standing height (m), if known;
+            otherwise :attr:`height` is estimated from the model's geometry
+            (docs/population.md §1).
 
         Returns
         -------
-        HumanModel
-            The model.
+        ExactModel or HumanModel
+            ``ExactModel`` for ``joints="exact"``, ``HumanModel`` for ``"ideal"``.
 
         Raises
         ------
         ModelFileError
-            For a file that cannot be read or anything outside the planar subset; the
-            message names the joint, body or field (and the line).
+            For a file that cannot be read or a joint, function or body the reader does
+            not support (outside the planar subset with ``"ideal"``); the message names
+            the joint, body or field (and the line).
+        ConfigError
+            For an unknown ``joints``, or a ``height`` with exact joints.
         """
         if not isinstance(path, (str, os.PathLike)):
             raise ModelFileError(
                 None, f"from_osim(path): expected a file path (str or os.PathLike), got {path!r}"
             )
+        if joints == "exact":
+            if height is not None:
+                raise ConfigError(
+                    "from_osim(height=...): a stated height applies to the paper's planar "
+                    "model; pass joints='ideal' with it"
+                )
+            from robowalk.exact_model import ExactModel
+
+            return ExactModel.from_osim(path)
+        if joints != "ideal":
+            raise ConfigError(f"from_osim(joints={joints!r}): expected 'exact' or 'ideal'")
         model = cls(read_osim(path), height=height)
         model._head_top = scaling.head_top_marker(model.spec.source)
         return model
 
     @classmethod
     def default(cls) -> HumanModel:
-        """The bundled ``subject01.osim`` (gait10dof18musc scaled to the walk's subject).
+        """The paper's model: the bundled ``subject01.osim`` (gait10dof18musc scaled to
+        the walk's subject) in the paper's planar form with ideal knees.
 
         Returns
         -------
         HumanModel
-            The model of :data:`robowalk.datasets.DEFAULT_MODEL` (72.6 kg).
+            ``from_osim(datasets.DEFAULT_MODEL, joints="ideal")`` (72.6 kg), the model of
+            ``analyze``, ``optimize`` and ``compare`` when none is given.
         """
-        return cls.from_osim(datasets.DEFAULT_MODEL)
+        return cls.from_osim(datasets.DEFAULT_MODEL, joints="ideal")
 
     # -- description ----------------------------------------------------------------
 

@@ -285,8 +285,9 @@ def _config_model(source: Path, table: Any) -> tuple[HumanModel | None, Gait | N
     here = source.parent
     height = table.get("height")
     osim = table.get("osim")
+    # the population tools scale the paper's planar model (docs/population.md §1)
     model = HumanModel.from_osim(
-        datasets.DEFAULT_MODEL if osim is None else here / osim, height=height
+        datasets.DEFAULT_MODEL if osim is None else here / osim, joints="ideal", height=height
     )
     motion = table.get("motion")
     gait = None

@@ -12,14 +12,17 @@
 //! DSP:  W = G_bᵀ (G_b G_bᵀ)⁻¹ (−τ₀,b) (6 × 12, minimum norm)
 //! ```
 //!
-//! where `_b` keeps the base rows. `G` is `−Jᵀ` of the foot's spatial velocity (the load
+//! where `_b` keeps the base rows. A planar model's base (a rotation and two
+//! translations) has three rows: the same minimum-norm formula then gives, in single
+//! support too, the wrench whose out-of-plane parts (moments x, y, force z) vanish, since
+//! they do no work on planar coordinates (their columns of `G_b` are zero). `G` is `−Jᵀ` of the foot's spatial velocity (the load
 //! enters RNEA linearly), so the solve needs no Jacobian of its own. The final RNEA with
 //! the contact applied leaves the joint forces (and reactions) consistent with it.
 
 use nalgebra::{DMatrix, DVector};
 
 use super::kinematics::body_pose;
-use super::model::TreeModel;
+use super::model::{AxisKind, TreeModel};
 use super::rnea::{rnea_in_field, BodyForces};
 use super::TreeData;
 use crate::error::{Error, Result};
@@ -36,25 +39,25 @@ pub struct ContactSolution {
 }
 
 /// The base coordinates: those of the joint between ground and the first body, when it
-/// has six (a CustomJoint with three rotations and three translations, or a FreeJoint).
+/// has six (a CustomJoint with three rotations and three translations, or a FreeJoint),
+/// or is planar: three, one rotation and two translations (docs/model.md §16.9).
 pub fn base_coordinates(model: &TreeModel) -> Result<Vec<usize>> {
     let root = model
         .nodes
         .first()
         .map(|n| n.joint)
         .ok_or_else(|| Error::Model(format!("model '{}' has no moving body", model.name)))?;
-    let mut coords: Vec<usize> = model
-        .nodes
-        .iter()
-        .filter(|n| n.joint == root)
-        .map(|n| n.coordinate)
-        .collect();
+    let root_nodes = || model.nodes.iter().filter(|n| n.joint == root);
+    let mut coords: Vec<usize> = root_nodes().map(|n| n.coordinate).collect();
     coords.sort_unstable();
     coords.dedup();
-    if coords.len() != 6 {
+    let rotations = root_nodes().filter(|n| n.kind == AxisKind::Rotation).count();
+    let planar = coords.len() == 3 && rotations == 1 && root_nodes().count() == 3;
+    if coords.len() != 6 && !planar {
         return Err(Error::Model(format!(
-            "model '{}': joint '{}' between ground and the first body has {} coordinates; \
-             the contact solve needs a six-coordinate (floating) base",
+            "model '{}': joint '{}' between ground and the first body has {} coordinates \
+             ({rotations} rotations); the contact solve needs a six-coordinate (floating) \
+             base or a planar one (one rotation, two translations)",
             model.name,
             model.joints[root],
             coords.len()
@@ -190,8 +193,8 @@ fn wrench_map(
     g
 }
 
-/// The contact wrenches that zero the base rows of `tau0 + G W` (SSP: the unique
-/// solution; DSP: the minimum-norm one).
+/// The contact wrenches that zero the base rows of `tau0 + G W` (six base rows in
+/// single support: the unique solution; otherwise the minimum-norm one).
 fn base_solve(g: &DMatrix<f64>, tau0: &[f64], base: &[usize], feet: usize) -> Result<Vec<f64>> {
     let a = DMatrix::from_fn(base.len(), 6 * feet, |r, c| g[(base[r], c)]);
     let b = DVector::from_iterator(base.len(), base.iter().map(|&r| -tau0[r]));
@@ -202,7 +205,7 @@ fn base_solve(g: &DMatrix<f64>, tau0: &[f64], base: &[usize], feet: usize) -> Re
                 .into(),
         )
     };
-    let w = if feet == 1 {
+    let w = if a.is_square() {
         a.lu().solve(&b).ok_or_else(singular)?
     } else {
         let at = a.transpose();
@@ -218,6 +221,7 @@ fn base_solve(g: &DMatrix<f64>, tau0: &[f64], base: &[usize], feet: usize) -> Re
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::test_models::gait_like_spec;
     use crate::test_models::trees::gait2392;
     use crate::tree::kinematics::{center_of_mass, update_kinematics};
     use crate::tree::rnea::rnea;
@@ -242,30 +246,41 @@ mod tests {
         (model, base, feet)
     }
 
-    #[test]
-    fn the_contact_zeroes_the_base_and_obeys_newtons_law() {
-        let (model, base, feet) = gait2392_with_feet();
-        let mut data = TreeData::new(&model);
+    /// On random states, in each phase: the base rows vanish and the contact forces are
+    /// the whole body's `m (a_com − g)` (Newton); each solution is handed to `also`.
+    fn check_balance_and_newton(
+        model: &TreeModel,
+        base: &[usize],
+        feet: [usize; 2],
+        also: impl Fn(&ContactSolution, f64),
+    ) {
+        let mut data = TreeData::new(model);
         for seed in 1..6 {
-            let [q, qd, qdd] = state(&model, seed);
+            let [q, qd, qdd] = state(model, seed);
             let loads = BodyForces::zeros(model.body_count());
             for stance in [&feet[..1], &feet[1..], &feet[..]] {
-                let sol = solve_contact(&model, &mut data, [&q, &qd, &qdd], &loads, stance, &base).unwrap();
+                let sol = solve_contact(model, &mut data, [&q, &qd, &qdd], &loads, stance, base).unwrap();
                 let scale = sol.tau.iter().fold(1.0f64, |m, t| m.max(t.abs()));
-                for &b in &base {
+                for &b in base {
                     assert!(sol.tau[b].abs() < 1e-9 * scale, "base row {b}: {}", sol.tau[b]);
                 }
-                // Newton: the contact forces are the whole body's m (a_com − g)
-                update_kinematics(&model, &mut data, &q, &qd, &qdd);
-                let [_, _, acc] = center_of_mass(&model, &data);
+                update_kinematics(model, &mut data, &q, &qd, &qdd);
+                let [_, _, acc] = center_of_mass(model, &data);
                 let need = (acc - model.gravity) * model.total_mass();
                 let got = sol.wrenches.iter().fold(Vec3::zeros(), |s, w| s + w.f);
                 assert!(
                     (got - need).norm() < 1e-8 * need.norm().max(1.0),
                     "{got} vs {need}"
                 );
+                also(&sol, scale);
             }
         }
+    }
+
+    #[test]
+    fn the_contact_zeroes_the_base_and_obeys_newtons_law() {
+        let (model, base, feet) = gait2392_with_feet();
+        check_balance_and_newton(&model, &base, feet, |_, _| {});
     }
 
     #[test]
@@ -303,6 +318,20 @@ mod tests {
             }
         }
         assert_eq!(nulls, 6);
+    }
+
+    #[test]
+    fn a_planar_base_gets_the_in_plane_wrench_that_zeroes_it() {
+        let model = TreeModel::new(&crate::tree::planar::from_planar(&gait_like_spec()).unwrap()).unwrap();
+        let base = base_coordinates(&model).unwrap();
+        assert_eq!(base.len(), 3);
+        let feet = ["talus_l", "talus_r"].map(|b| model.body_index(b).unwrap());
+        check_balance_and_newton(&model, &base, feet, |sol, scale| {
+            // nothing out of the plane: moments x, y and force z vanish
+            for w in &sol.wrenches {
+                assert!(w.n.x.abs() + w.n.y.abs() + w.f.z.abs() < 1e-12 * scale, "{w:?}");
+            }
+        });
     }
 
     #[test]
