@@ -348,7 +348,8 @@ class HumanModel(_StateArrays):
     def height(self) -> float:
         """The subject's standing height (m): as stated, else estimated from the geometry.
 
-        Stated with ``HumanModel.from_osim(path, joints="ideal", height=...)`` or set by :meth:`scaled`;
+        Stated with ``HumanModel.from_osim(path, joints="ideal", height=...)`` or set by
+        :meth:`scaled`;
         otherwise :func:`robowalk.scaling.standing_height`: floor (lowest heel/toe point)
         to the top of the head (the file's ``Top.Head`` marker, else the hip height /
         0.530) in the default pose (docs/population.md §1).
