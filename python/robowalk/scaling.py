@@ -140,7 +140,8 @@ def standing_height(model: HumanModel) -> float:
     ``subject01.osim``) when it has one; otherwise it is estimated from the legs: the hip
     joint centre's height above the floor divided by :data:`HIP_HEIGHT_FRACTION` (0.530 of
     stature). A height stated by the user
-    (``HumanModel.from_osim(..., joints="ideal", height=...)``) always wins over this estimate (:attr:`robowalk.HumanModel.height`).
+    (``HumanModel.from_osim(..., joints="ideal", height=...)``) always wins over this
+    estimate (:attr:`robowalk.HumanModel.height`).
 
     Parameters
     ----------
