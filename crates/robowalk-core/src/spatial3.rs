@@ -56,13 +56,13 @@ impl Motion {
     /// moving with `self`.
     #[inline]
     pub fn cross_motion(&self, m: &Motion) -> Motion {
-        Motion::new(self.w.cross(&m.w), self.w.cross(&m.v) + self.v.cross(&m.w))
+        Motion::new(cross(&self.w, &m.w), cross(&self.w, &m.v) + cross(&self.v, &m.w))
     }
 
     /// `self ×* f` (Featherstone's `crf`).
     #[inline]
     pub fn cross_force(&self, f: &Force) -> Force {
-        Force::new(self.w.cross(&f.n) + self.v.cross(&f.f), self.w.cross(&f.f))
+        Force::new(cross(&self.w, &f.n) + cross(&self.v, &f.f), cross(&self.w, &f.f))
     }
 
     /// `self · f`: the power of force `f` on motion `self`.
@@ -183,7 +183,7 @@ impl Pose {
     /// `self`'s parent frame.
     #[inline]
     pub fn compose(&self, child: &Pose) -> Pose {
-        Pose::new(self.r * child.r, self.r * child.p + self.p)
+        Pose::new(mat_mul(&self.r, &child.r), mul(&self.r, &child.p) + self.p)
     }
 
     /// The inverse pose (parent in child).
@@ -196,64 +196,158 @@ impl Pose {
     /// A point given in the child frame, in parent coordinates.
     #[inline]
     pub fn point(&self, x: &Vec3) -> Vec3 {
-        self.r * x + self.p
+        mul(&self.r, x) + self.p
     }
 
     /// A motion in parent coordinates, re-expressed in the child frame.
     #[inline]
     pub fn motion_to_child(&self, m: &Motion) -> Motion {
-        let rt = self.r.transpose();
-        Motion::new(rt * m.w, rt * (m.v + m.w.cross(&self.p)))
+        Motion::new(
+            mul_t(&self.r, &m.w),
+            mul_t(&self.r, &(m.v + cross(&m.w, &self.p))),
+        )
     }
 
     /// A motion in child coordinates, re-expressed in the parent frame.
     #[inline]
     pub fn motion_to_parent(&self, m: &Motion) -> Motion {
-        let w = self.r * m.w;
-        Motion::new(w, self.r * m.v + self.p.cross(&w))
+        let w = mul(&self.r, &m.w);
+        Motion::new(w, mul(&self.r, &m.v) + cross(&self.p, &w))
     }
 
     /// A force in child coordinates, re-expressed in the parent frame.
     #[inline]
     pub fn force_to_parent(&self, f: &Force) -> Force {
-        let ff = self.r * f.f;
-        Force::new(self.r * f.n + self.p.cross(&ff), ff)
+        let ff = mul(&self.r, &f.f);
+        Force::new(mul(&self.r, &f.n) + cross(&self.p, &ff), ff)
     }
 
     /// [`Pose::motion_to_child`] for a pose with `p = 0` (a rotation about the origin).
     #[inline]
     pub fn motion_to_child_rotated(&self, m: &Motion) -> Motion {
-        let rt = self.r.transpose();
-        Motion::new(rt * m.w, rt * m.v)
+        Motion::new(mul_t(&self.r, &m.w), mul_t(&self.r, &m.v))
+    }
+
+    /// [`Pose::motion_to_child`] for a rotation about `e_k` ([`axis_rotation`], `p = 0`).
+    #[inline]
+    pub fn motion_to_child_about(&self, k: usize, m: &Motion) -> Motion {
+        Motion::new(mul_t_axis(&self.r, k, &m.w), mul_t_axis(&self.r, k, &m.v))
+    }
+
+    /// [`Pose::force_to_parent`] for a rotation about `e_k` ([`axis_rotation`], `p = 0`).
+    #[inline]
+    pub fn force_to_parent_about(&self, k: usize, f: &Force) -> Force {
+        Force::new(mul_axis(&self.r, k, &f.n), mul_axis(&self.r, k, &f.f))
     }
 
     /// [`Pose::motion_to_child`] for a pose with `R = 1` (a translation).
     #[inline]
     pub fn motion_to_child_shifted(&self, m: &Motion) -> Motion {
-        Motion::new(m.w, m.v + m.w.cross(&self.p))
+        Motion::new(m.w, m.v + cross(&m.w, &self.p))
     }
 
     /// [`Pose::force_to_parent`] for a pose with `p = 0`.
     #[inline]
     pub fn force_to_parent_rotated(&self, f: &Force) -> Force {
-        Force::new(self.r * f.n, self.r * f.f)
+        Force::new(mul(&self.r, &f.n), mul(&self.r, &f.f))
     }
 
     /// [`Pose::force_to_parent`] for a pose with `R = 1`.
     #[inline]
     pub fn force_to_parent_shifted(&self, f: &Force) -> Force {
-        Force::new(f.n + self.p.cross(&f.f), f.f)
+        Force::new(f.n + cross(&self.p, &f.f), f.f)
     }
 
     /// A force in parent coordinates, re-expressed in the child frame.
     #[inline]
     pub fn force_to_child(&self, f: &Force) -> Force {
-        let rt = self.r.transpose();
-        Force::new(rt * (f.n - self.p.cross(&f.f)), rt * f.f)
+        Force::new(
+            mul_t(&self.r, &(f.n - cross(&self.p, &f.f))),
+            mul_t(&self.r, &f.f),
+        )
+    }
+}
+
+/// `a × b`, written out (nalgebra's generic product goes through index arithmetic that
+/// the hot loops of docs/model.md §16.4 paid for).
+#[inline(always)]
+pub fn cross(a: &Vec3, b: &Vec3) -> Vec3 {
+    Vec3::new(
+        a.y * b.z - a.z * b.y,
+        a.z * b.x - a.x * b.z,
+        a.x * b.y - a.y * b.x,
+    )
+}
+
+/// `R v`, written out (rows of the column-major storage dotted with `v`).
+#[inline(always)]
+pub fn mul(r: &Mat3, v: &Vec3) -> Vec3 {
+    let c = &r.data.0;
+    Vec3::new(
+        c[0][0] * v.x + c[1][0] * v.y + c[2][0] * v.z,
+        c[0][1] * v.x + c[1][1] * v.y + c[2][1] * v.z,
+        c[0][2] * v.x + c[1][2] * v.y + c[2][2] * v.z,
+    )
+}
+
+/// `Rᵀ v`, written out (each column of `R` dotted with `v`).
+#[inline(always)]
+pub fn mul_t(r: &Mat3, v: &Vec3) -> Vec3 {
+    let c = &r.data.0;
+    Vec3::new(
+        c[0][0] * v.x + c[0][1] * v.y + c[0][2] * v.z,
+        c[1][0] * v.x + c[1][1] * v.y + c[1][2] * v.z,
+        c[2][0] * v.x + c[2][1] * v.y + c[2][2] * v.z,
+    )
+}
+
+/// `A B`, written out column by column (`A bⱼ`).
+#[inline(always)]
+pub fn mat_mul(a: &Mat3, b: &Mat3) -> Mat3 {
+    let col = |j: usize| {
+        let bj = &b.data.0[j];
+        mul(a, &Vec3::new(bj[0], bj[1], bj[2]))
+    };
+    let (c0, c1, c2) = (col(0), col(1), col(2));
+    Mat3::new(c0.x, c1.x, c2.x, c0.y, c1.y, c2.y, c0.z, c1.z, c2.z)
+}
+
+/// The rotation about the coordinate axis `e_k` whose angle has sine `s` and cosine `c`,
+/// written exactly: `c`, `±s` in the plane of the two other axes, a one on the axis.
+#[inline(always)]
+pub fn axis_rotation(k: usize, s: f64, c: f64) -> Mat3 {
+    match k {
+        0 => Mat3::new(1.0, 0.0, 0.0, 0.0, c, -s, 0.0, s, c),
+        1 => Mat3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c),
+        _ => Mat3::new(c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0),
+    }
+}
+
+/// `R v` for `R` a rotation about `e_k` ([`axis_rotation`]): its four in-plane entries
+/// only (the same value as [`mul`], whose other terms are exact zeros and `1 · v_k`).
+#[inline(always)]
+pub fn mul_axis(r: &Mat3, k: usize, v: &Vec3) -> Vec3 {
+    let m = &r.data.0;
+    match k {
+        0 => Vec3::new(v.x, m[1][1] * v.y + m[2][1] * v.z, m[1][2] * v.y + m[2][2] * v.z),
+        1 => Vec3::new(m[0][0] * v.x + m[2][0] * v.z, v.y, m[0][2] * v.x + m[2][2] * v.z),
+        _ => Vec3::new(m[0][0] * v.x + m[1][0] * v.y, m[0][1] * v.x + m[1][1] * v.y, v.z),
+    }
+}
+
+/// `Rᵀ v` for `R` a rotation about `e_k`, as [`mul_axis`].
+#[inline(always)]
+pub fn mul_t_axis(r: &Mat3, k: usize, v: &Vec3) -> Vec3 {
+    let m = &r.data.0;
+    match k {
+        0 => Vec3::new(v.x, m[1][1] * v.y + m[1][2] * v.z, m[2][1] * v.y + m[2][2] * v.z),
+        1 => Vec3::new(m[0][0] * v.x + m[0][2] * v.z, v.y, m[2][0] * v.x + m[2][2] * v.z),
+        _ => Vec3::new(m[0][0] * v.x + m[0][1] * v.y, m[1][0] * v.x + m[1][1] * v.y, v.z),
     }
 }
 
 /// The rotation by `angle` about the unit vector `a`: `I + sin θ K + (1 − cos θ) K²`.
+#[inline]
 pub fn axis_angle(a: &Vec3, angle: f64) -> Mat3 {
     let (s, c) = angle.sin_cos();
     let t = 1.0 - c;
@@ -305,8 +399,8 @@ impl Inertia {
     #[inline]
     pub fn apply(&self, v: &Motion) -> Force {
         Force::new(
-            self.i * v.w + self.h.cross(&v.v),
-            v.v * self.m - self.h.cross(&v.w),
+            mul(&self.i, &v.w) + cross(&self.h, &v.v),
+            v.v * self.m - cross(&self.h, &v.w),
         )
     }
 

@@ -1,8 +1,8 @@
 //! Work buffers of the 3D model (Pinocchio's *data*) and the forward sweep every
 //! algorithm shares (docs/model.md §16.4): node poses, velocities and accelerations.
 
-use super::model::{elementary, AxisKind, Shape, SimbodyHdot, TreeModel};
-use crate::spatial3::{Force, Inertia, Motion, Pose, Vec3};
+use super::model::{AxisKind, Shape, SimbodyHdot, TreeModel};
+use crate::spatial3::{axis_angle, axis_rotation, cross, mat_mul, mul, Force, Inertia, Motion, Pose, Vec3};
 
 /// Per-node buffers, allocated once per model and per thread.
 #[derive(Clone, Debug)]
@@ -119,16 +119,11 @@ fn sweep_rates(
     let a0 = Motion::new(Vec3::zeros(), base_acceleration);
     for (i, node) in model.nodes.iter().enumerate() {
         let c = node.coordinate;
-        let (d, d1, d2) = node.function.eval(q[c]);
-        let rate = d1 * qd[c];
-        let accel = d1 * qdd[c] + d2 * qd[c] * qd[c];
-        let motion = elementary(node.kind, &node.axis, d);
-        let xup = if node.tree_is_identity {
-            motion
-        } else {
-            node.tree.compose(&motion)
-        };
-        let s = subspace(node.kind, &node.axis);
+        let (d, d1, d2) = node.function.eval_inline(q[c]);
+        let (qd_c, qdd_c) = (qd[c], qdd[c]);
+        let rate = d1 * qd_c;
+        let accel = d1 * qdd_c + d2 * qd_c * qd_c;
+        let xup = node_pose(node, d);
         let (vp, ap) = match node.parent {
             None => (Motion::ZERO, a0),
             Some(p) => (data.v[p], data.a[p]),
@@ -139,14 +134,16 @@ fn sweep_rates(
                 Some(p) => data.pose[p].compose(&xup),
             };
         }
-        let vj = s.scale(rate);
         let (vc, ac) = match node.shape {
             Shape::Rotation => (xup.motion_to_child_rotated(&vp), xup.motion_to_child_rotated(&ap)),
+            Shape::AxisRotation(k) => (
+                xup.motion_to_child_about(k, &vp),
+                xup.motion_to_child_about(k, &ap),
+            ),
             Shape::Translation => (xup.motion_to_child_shifted(&vp), xup.motion_to_child_shifted(&ap)),
             Shape::General => (xup.motion_to_child(&vp), xup.motion_to_child(&ap)),
         };
-        let v = vc + vj;
-        let a = ac + s.scale(accel) + v.cross_motion(&vj);
+        let (v, a) = add_joint_motion(node.kind, &node.axis, vc, ac, rate, accel);
         data.xup[i] = xup;
         data.v[i] = v;
         data.a[i] = a;
@@ -155,6 +152,68 @@ fn sweep_rates(
         if let Some(h) = &model.simbody_hdot[i] {
             let delta = simbody_hdot_term(model, data, h);
             data.a[i].w += data.pose[i].r.transpose() * delta;
+        }
+    }
+}
+
+/// `X_up = X_tree ∘ E(d)` with the elementary motion's zeros skipped: a rotation keeps
+/// the tree's origin (`R_tree · 0 + p_tree`), a translation keeps its axes (`R_tree · 1`),
+/// so only `R_tree E` or `R_tree (a d)` is computed (the same values as the full
+/// composition).
+#[inline(always)]
+fn node_pose(node: &super::model::Node, d: f64) -> Pose {
+    let tree = &node.tree;
+    match node.kind {
+        AxisKind::Rotation => {
+            let e = match node.aligned {
+                // Rot(±e_k, d) = Rot(e_k, ±d).
+                Some(k) => {
+                    let (s, c) = (node.axis[k] * d).sin_cos();
+                    axis_rotation(k, s, c)
+                }
+                None => axis_angle(&node.axis, d),
+            };
+            if node.tree_is_identity {
+                Pose::new(e, Vec3::zeros())
+            } else {
+                Pose::new(mat_mul(&tree.r, &e), tree.p)
+            }
+        }
+        AxisKind::Translation => {
+            let t = node.axis * d;
+            if node.tree_is_identity {
+                Pose::translation(t)
+            } else {
+                Pose::new(tree.r, mul(&tree.r, &t) + tree.p)
+            }
+        }
+    }
+}
+
+/// The joint's own terms of `v = X v_p + S ḋ`, `a = X a_p + S d̈ + v ×ₘ S ḋ` for a unit
+/// axis `s` (docs/model.md §16.4), without the products by the zero half of `S`:
+/// rotation `S ḋ = (s ḋ, 0)`: `v ×ₘ S ḋ = (ω × s ḋ, v × s ḋ)`;
+/// translation `S ḋ = (0, s ḋ)`: `v ×ₘ S ḋ = (0, ω × s ḋ)`.
+#[inline(always)]
+fn add_joint_motion(
+    kind: AxisKind,
+    s: &Vec3,
+    vc: Motion,
+    ac: Motion,
+    rate: f64,
+    accel: f64,
+) -> (Motion, Motion) {
+    let sd = s * rate;
+    match kind {
+        AxisKind::Rotation => {
+            let v = Motion::new(vc.w + sd, vc.v);
+            let a = Motion::new(ac.w + s * accel + cross(&v.w, &sd), ac.v + cross(&v.v, &sd));
+            (v, a)
+        }
+        AxisKind::Translation => {
+            let v = Motion::new(vc.w, vc.v + sd);
+            let a = Motion::new(ac.w, ac.v + s * accel + cross(&v.w, &sd));
+            (v, a)
         }
     }
 }

@@ -87,6 +87,16 @@ impl Function {
         }
     }
 
+    /// [`Function::eval`] with the common case, a linear function (every rotation of
+    /// gait2392 and Rajagopal's but the knee's), inlined into the caller's loop.
+    #[inline(always)]
+    pub fn eval_inline(&self, q: f64) -> (f64, f64, f64) {
+        match self {
+            Function::Linear { slope, intercept } => (intercept + q * slope, *slope, 0.0),
+            other => other.eval(q),
+        }
+    }
+
     /// `(f(q), f′(q), f″(q))`.
     pub fn eval(&self, q: f64) -> (f64, f64, f64) {
         match self {

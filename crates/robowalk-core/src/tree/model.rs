@@ -137,6 +137,9 @@ pub struct Node {
     pub shape: Shape,
     /// No body is fixed in this node (RNEA skips its inertial force).
     pub massless: bool,
+    /// `Some(k)` when the node rotates about a coordinate axis, `axis = ±e_k` (most of
+    /// OpenSim's axes): the sweep then builds `E(d)` directly, without Rodrigues' formula.
+    pub aligned: Option<usize>,
 }
 
 /// The shape of a node's pose in its parent.
@@ -146,6 +149,10 @@ pub enum Shape {
     General,
     /// A rotation about the parent's origin (`p = 0`).
     Rotation,
+    /// A rotation about the parent's origin and its coordinate axis `e_k`: `R` differs
+    /// from the identity only in the plane of the two other axes, and the products by
+    /// it skip its known zeros and one.
+    AxisRotation(usize),
     /// A translation (`R = 1`).
     Translation,
 }
@@ -302,14 +309,20 @@ impl TreeModel {
                 }
                 used[coordinate] = true;
                 let identity = pending == Pose::IDENTITY;
+                let aligned = match a.kind {
+                    AxisKind::Rotation => coordinate_axis(&axis),
+                    AxisKind::Translation => None,
+                };
                 nodes.push(Node {
                     parent: base,
                     tree_is_identity: identity,
-                    shape: match (identity, a.kind) {
-                        (false, _) => Shape::General,
-                        (true, AxisKind::Rotation) => Shape::Rotation,
-                        (true, AxisKind::Translation) => Shape::Translation,
+                    shape: match (identity, a.kind, aligned) {
+                        (false, _, _) => Shape::General,
+                        (true, AxisKind::Rotation, Some(k)) => Shape::AxisRotation(k),
+                        (true, AxisKind::Rotation, None) => Shape::Rotation,
+                        (true, AxisKind::Translation, _) => Shape::Translation,
                     },
+                    aligned,
                     tree: pending,
                     kind: a.kind,
                     axis,
@@ -397,6 +410,13 @@ impl TreeModel {
     pub fn body_index(&self, name: &str) -> Option<usize> {
         self.bodies.iter().position(|b| b.name == name)
     }
+}
+
+/// `Some(k)` when the unit `axis` is `±e_k` exactly.
+fn coordinate_axis(axis: &Vec3) -> Option<usize> {
+    let ones = axis.iter().filter(|v| v.abs() == 1.0).count();
+    let zeros = axis.iter().filter(|v| **v == 0.0).count();
+    (ones == 1 && zeros == 2).then(|| axis.iter().position(|v| v.abs() == 1.0))?
 }
 
 /// The pose of a node frame in its joint frame after displacement `d` along/about `axis`.

@@ -1,9 +1,9 @@
 //! RNEA on the 3D model (docs/model.md §16.4): generalized forces and the force each node
 //! transmits, with external forces on bodies.
 
-use super::data::{subspace, sweep, TreeData};
-use super::model::Shape;
+use super::data::{sweep, TreeData};
 use super::model::TreeModel;
+use super::model::{AxisKind, Shape};
 use crate::spatial3::Force;
 
 /// External loads: one spatial force per OpenSim body, ground coordinates, moment about
@@ -77,12 +77,17 @@ pub fn backward_pass(model: &TreeModel, data: &mut TreeData) {
     data.tau.iter_mut().for_each(|t| *t = 0.0);
     for i in (0..model.nodes.len()).rev() {
         let node = &model.nodes[i];
-        let s = subspace(node.kind, &node.axis);
-        data.tau[node.coordinate] += data.slope[i] * s.dot(&data.f[i]);
+        // Sᵀ f for a unit axis: the moment (rotation) or force (translation) along it.
+        let along = match node.kind {
+            AxisKind::Rotation => node.axis.dot(&data.f[i].n),
+            AxisKind::Translation => node.axis.dot(&data.f[i].f),
+        };
+        data.tau[node.coordinate] += data.slope[i] * along;
         if let Some(p) = node.parent {
             let x = &data.xup[i];
             let fp = match node.shape {
                 Shape::Rotation => x.force_to_parent_rotated(&data.f[i]),
+                Shape::AxisRotation(k) => x.force_to_parent_about(k, &data.f[i]),
                 Shape::Translation => x.force_to_parent_shifted(&data.f[i]),
                 Shape::General => x.force_to_parent(&data.f[i]),
             };
