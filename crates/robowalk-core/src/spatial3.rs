@@ -346,6 +346,21 @@ pub fn mul_t_axis(r: &Mat3, k: usize, v: &Vec3) -> Vec3 {
     }
 }
 
+/// `A E` for `E` a rotation about `e_k` ([`axis_rotation`]): with `(i, j, k)` cyclic,
+/// `(A E)ᵢ = c Aᵢ + s Aⱼ`, `(A E)ⱼ = c Aⱼ − s Aᵢ`, `(A E)ₖ = Aₖ` (columns; the same
+/// values as [`mat_mul`], whose other terms are exact zeros).
+#[inline(always)]
+pub fn mat_mul_axis(a: &Mat3, k: usize, e: &Mat3) -> Mat3 {
+    let (i, j) = ((k + 1) % 3, (k + 2) % 3);
+    let (ac, ec) = (&a.data.0, &e.data.0);
+    let (c, s) = (ec[i][i], ec[i][j]);
+    let (ai, aj) = (ac[i], ac[j]);
+    let mut cols = *ac;
+    cols[i] = [0, 1, 2].map(|r| ai[r] * c + aj[r] * s);
+    cols[j] = [0, 1, 2].map(|r| aj[r] * c - ai[r] * s);
+    Mat3::from_data(nalgebra::ArrayStorage(cols))
+}
+
 /// The rotation by `angle` about the unit vector `a`: `I + sin θ K + (1 − cos θ) K²`.
 #[inline]
 pub fn axis_angle(a: &Vec3, angle: f64) -> Mat3 {

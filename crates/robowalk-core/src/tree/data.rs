@@ -2,7 +2,9 @@
 //! algorithm shares (docs/model.md §16.4): node poses, velocities and accelerations.
 
 use super::model::{AxisKind, Shape, SimbodyHdot, TreeModel};
-use crate::spatial3::{axis_angle, axis_rotation, cross, mat_mul, mul, Force, Inertia, Motion, Pose, Vec3};
+use crate::spatial3::{
+    axis_angle, axis_rotation, cross, mat_mul, mat_mul_axis, mul, Force, Inertia, Motion, Pose, Vec3,
+};
 
 /// Per-node buffers, allocated once per model and per thread.
 #[derive(Clone, Debug)]
@@ -131,7 +133,7 @@ fn sweep_rates(
         if poses {
             data.pose[i] = match node.parent {
                 None => xup,
-                Some(p) => data.pose[p].compose(&xup),
+                Some(p) => compose_shaped(&data.pose[p], &xup, node.shape),
             };
         }
         let (vc, ac) = match node.shape {
@@ -156,6 +158,19 @@ fn sweep_rates(
     }
 }
 
+/// `parent ∘ xup` for an `xup` of the given shape, without the products by its zero
+/// origin (rotations) or unit axes (translations): the same values as
+/// [`Pose::compose`].
+#[inline(always)]
+fn compose_shaped(parent: &Pose, xup: &Pose, shape: Shape) -> Pose {
+    match shape {
+        Shape::AxisRotation(k) => Pose::new(mat_mul_axis(&parent.r, k, &xup.r), parent.p),
+        Shape::Rotation => Pose::new(mat_mul(&parent.r, &xup.r), parent.p),
+        Shape::Translation => Pose::new(parent.r, mul(&parent.r, &xup.p) + parent.p),
+        Shape::General => parent.compose(xup),
+    }
+}
+
 /// `X_up = X_tree ∘ E(d)` with the elementary motion's zeros skipped: a rotation keeps
 /// the tree's origin (`R_tree · 0 + p_tree`), a translation keeps its axes (`R_tree · 1`),
 /// so only `R_tree E` or `R_tree (a d)` is computed (the same values as the full
@@ -173,10 +188,10 @@ fn node_pose(node: &super::model::Node, d: f64) -> Pose {
                 }
                 None => axis_angle(&node.axis, d),
             };
-            if node.tree_is_identity {
-                Pose::new(e, Vec3::zeros())
-            } else {
-                Pose::new(mat_mul(&tree.r, &e), tree.p)
+            match (node.tree_is_identity, node.aligned) {
+                (true, _) => Pose::new(e, Vec3::zeros()),
+                (false, Some(k)) => Pose::new(mat_mul_axis(&tree.r, k, &e), tree.p),
+                (false, None) => Pose::new(mat_mul(&tree.r, &e), tree.p),
             }
         }
         AxisKind::Translation => {

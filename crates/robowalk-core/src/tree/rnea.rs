@@ -59,9 +59,10 @@ pub fn rnea_in_field(
         };
     }
     if let Some(ext) = fext {
-        for (b, body) in model.bodies.iter().enumerate() {
-            if let Some(n) = body.node {
-                let f = data.pose[n].force_to_child(&ext.per_body[b]);
+        for (body, load) in model.bodies.iter().zip(&ext.per_body) {
+            // Most bodies carry no load (the walk's GRF act on the feet alone).
+            if let (Some(n), false) = (body.node, *load == Force::ZERO) {
+                let f = data.pose[n].force_to_child(load);
                 data.f[n] = data.f[n] - f;
             }
         }
@@ -132,5 +133,103 @@ pub fn joint_reactions(
         let w = joint_reaction(model, data, j).unwrap_or(Force::ZERO);
         out[6 * j..6 * j + 3].copy_from_slice(w.n.as_slice());
         out[6 * j + 3..6 * j + 6].copy_from_slice(w.f.as_slice());
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::spatial3::{Motion, Pose, Vec3};
+    use crate::test_models::trees;
+    use crate::tree::data::subspace;
+    use crate::tree::model::{elementary, tests::random_tree};
+
+    /// The general formulas the sweep was specialised from (docs/model.md §16.4):
+    /// `X_up = X_tree ∘ E(d)`, `v = X_up v_p + S ḋ`, `a = X_up a_p + S d̈ + v ×ₘ S ḋ`,
+    /// `f = I a + v ×* I v − ⁱX₀* f_ext`, `τ += f′ Sᵀ f`, `f_p += X_upᵀ f`, with full
+    /// 6-D products and every pose composed.
+    fn reference(model: &TreeModel, state: [&[f64]; 3], fext: &BodyForces) -> (Vec<f64>, Vec<Force>) {
+        let [q, qd, qdd] = state;
+        let n = model.nodes.len();
+        let (mut xup, mut pose) = (vec![Pose::IDENTITY; n], vec![Pose::IDENTITY; n]);
+        let (mut v, mut a, mut slope) = (vec![Motion::ZERO; n], vec![Motion::ZERO; n], vec![0.0; n]);
+        let a0 = Motion::new(Vec3::zeros(), -model.gravity);
+        for (i, node) in model.nodes.iter().enumerate() {
+            let c = node.coordinate;
+            let (d, d1, d2) = node.function.eval(q[c]);
+            let x = node.tree.compose(&elementary(node.kind, &node.axis, d));
+            let s = subspace(node.kind, &node.axis);
+            let vj = s.scale(d1 * qd[c]);
+            let (vp, ap, pp) = match node.parent {
+                None => (Motion::ZERO, a0, Pose::IDENTITY),
+                Some(p) => (v[p], a[p], pose[p]),
+            };
+            v[i] = x.motion_to_child(&vp) + vj;
+            let sdd = s.scale(d1 * qdd[c] + d2 * qd[c] * qd[c]);
+            a[i] = x.motion_to_child(&ap) + sdd + v[i].cross_motion(&vj);
+            (pose[i], xup[i], slope[i]) = (pp.compose(&x), x, d1);
+        }
+        let mut f: Vec<Force> = model
+            .nodes
+            .iter()
+            .enumerate()
+            .map(|(i, nd)| nd.inertia.apply(&a[i]) + v[i].cross_force(&nd.inertia.apply(&v[i])))
+            .collect();
+        for (body, load) in model.bodies.iter().zip(&fext.per_body) {
+            if let Some(nd) = body.node {
+                f[nd] = f[nd] - pose[nd].force_to_child(load);
+            }
+        }
+        let mut tau = vec![0.0; model.dof()];
+        for (i, node) in model.nodes.iter().enumerate().rev() {
+            tau[node.coordinate] += slope[i] * subspace(node.kind, &node.axis).dot(&f[i]);
+            if let Some(p) = node.parent {
+                let fp = xup[i].force_to_parent(&f[i]);
+                f[p] += fp;
+            }
+        }
+        (tau, f)
+    }
+
+    fn check(model: &TreeModel, seed: u64) {
+        let n = model.dof();
+        let x = |i: usize| (((i as u64 * 7919 + seed * 104_729) % 2000) as f64 / 1000.0 - 1.0) * 1.5;
+        let state: Vec<f64> = (0..3 * n).map(x).collect();
+        let (q, rest) = state.split_at(n);
+        let (qd, qdd) = rest.split_at(n);
+        let mut loads = BodyForces::zeros(model.body_count());
+        for (b, w) in loads.per_body.iter_mut().enumerate().skip(seed as usize % 2) {
+            let k = 6 * b + n;
+            *w = Force::new(
+                Vec3::new(x(k), x(k + 1), x(k + 2)) * 20.0,
+                Vec3::new(x(k + 3), x(k + 4), x(k + 5)) * 300.0,
+            );
+        }
+        let (tau, f) = reference(model, [q, qd, qdd], &loads);
+        let mut data = TreeData::new(model);
+        rnea(model, &mut data, q, qd, qdd, Some(&loads));
+        let scale = tau.iter().fold(1.0f64, |m, t| m.max(t.abs()));
+        for (c, (got, want)) in data.tau.iter().zip(&tau).enumerate() {
+            assert!((got - want).abs() <= 1e-12 * scale, "tau[{c}]: {got} vs {want}");
+        }
+        for (i, (got, want)) in data.f.iter().zip(&f).enumerate() {
+            let e = (got.n - want.n).abs().max() + (got.f - want.f).abs().max();
+            assert!(e <= 1e-12 * scale, "f[{i}]: {got:?} vs {want:?}");
+        }
+    }
+
+    #[test]
+    fn specialised_rnea_agrees_with_the_general_formulas_to_1e_12() {
+        for seed in 0..40 {
+            check(&random_tree(8, seed), seed);
+        }
+        for spec in [trees::gait2392(), trees::rajagopal2016()] {
+            let model = TreeModel::new(&spec).unwrap();
+            if model.balls.is_empty() && !model.needs_poses {
+                for seed in 0..4 {
+                    check(&model, seed);
+                }
+            }
+        }
     }
 }
