@@ -18,12 +18,13 @@ import os
 import re
 from collections.abc import Sequence
 from functools import cached_property
+from typing import cast
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 from robowalk import _core
-from robowalk.errors import ConfigError, real_array
+from robowalk.errors import ConfigError, RobowalkError, real_array
 from robowalk.io.osim.exact import read_osim_exact
 from robowalk.io.osim.sagittal import sagittal_spec
 from robowalk.model import HumanModel, PointLoad, Sides, _StateArrays, _vector, load_wrenches
@@ -248,6 +249,12 @@ class ExactModel(_StateArrays):
         GaitDataError
             If a value is not finite.
         """
+        ready = _ready(self._core, q, qd, qdd, loads)
+        if ready is not None:
+            try:
+                return self._core.inverse_dynamics(*ready)
+            except RobowalkError:
+                pass  # the checked path below raises its usual error
         (qa, qda, qdda), single = self._states(q, qd, qdd)
         tau = self._core.inverse_dynamics(qa, qda, qdda, self._wrenches(loads, len(qa)))
         return tau[0] if single else tau
@@ -483,6 +490,29 @@ class ExactModel(_StateArrays):
     ) -> np.ndarray | None:
         """Loads as ``(n, n_bodies, 6)`` ground-frame spatial forces (moment, force)."""
         return load_wrenches(self, loads, n, len(self.body_names), dims=3)
+
+
+def _ready(
+    core: _core.Tree, q: object, qd: object, qdd: object, loads: object
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray | None] | None:
+    """The states (and loads) when they are already what the core reads: C-contiguous
+    float64 ``(n, dof)`` arrays (and an ``(n, n_bodies, 6)`` one), so that a trial's
+    inverse dynamics skips the conversions (the core checks the values itself)."""
+    arrays = [q, qd, qdd] if loads is None else [q, qd, qdd, loads]
+    if not all(type(a) is np.ndarray for a in arrays):
+        return None
+    a = cast(list[np.ndarray], arrays)
+    shape = a[0].shape
+    shapes_ok = (
+        len(shape) == 2
+        and shape[1] == core.dof
+        and a[1].shape == shape
+        and a[2].shape == shape
+        and (loads is None or a[3].shape == (shape[0], core.body_count, 6))
+    )
+    if not (shapes_ok and all(x.dtype == np.float64 and x.flags.c_contiguous for x in a)):
+        return None
+    return a[0], a[1], a[2], (a[3] if loads is not None else None)
 
 
 def _find_sides(model: ExactModel) -> Sides:

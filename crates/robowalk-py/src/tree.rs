@@ -322,8 +322,15 @@ impl Tree {
     ) -> PyResult<Bound<'py, PyAny>> {
         let m = &self.inner;
         let (q, qd, qdd, n) = self.states(&q, &qd, &qdd)?;
-        let loads = self.loads(loads.as_ref(), n)?;
-        let tau = run_detached(py, || batch::inverse_dynamics(m, q, qd, qdd, loads.as_deref()))?;
+        // The loads are read in place (no per-sample copy into the core's BodyForces).
+        let rows = match loads.as_ref() {
+            None => None,
+            Some(l) => {
+                expect_shape(l, "loads", &[Some(n), Some(m.body_count()), Some(6)])?;
+                Some(flat(l, "loads")?)
+            }
+        };
+        let tau = run_detached(py, || batch::inverse_dynamics_rows(m, [q, qd, qdd], rows))?;
         array(py, tau, &[n, m.dof()])
     }
 

@@ -38,6 +38,20 @@ pub fn check_states(model: &TreeModel, name: &str, values: &[f64]) -> Result<usi
 /// Per-sample loads from `n × body_count × 6` values `(nx, ny, nz, fx, fy, fz)`: ground
 /// coordinates, moment about the ground origin.
 pub fn loads_from_rows(model: &TreeModel, rows: &[f64], n: usize) -> Result<Vec<BodyForces>> {
+    check_load_rows(model, rows, n)?;
+    let nb = model.body_count();
+    Ok(rows
+        .chunks_exact(nb * 6)
+        .map(|s| {
+            let mut loads = BodyForces::zeros(nb);
+            fill_loads(&mut loads, s);
+            loads
+        })
+        .collect())
+}
+
+/// Checks `n × body_count × 6` finite load values.
+fn check_load_rows(model: &TreeModel, rows: &[f64], n: usize) -> Result<()> {
     let nb = model.body_count();
     if rows.len() != n * nb * 6 {
         return Err(Error::Gait(format!(
@@ -45,33 +59,62 @@ pub fn loads_from_rows(model: &TreeModel, rows: &[f64], n: usize) -> Result<Vec<
             rows.len()
         )));
     }
-    crate::error::ensure_finite("loads", rows)?;
-    Ok(rows
-        .chunks_exact(nb * 6)
-        .map(|s| BodyForces {
-            per_body: s
-                .chunks_exact(6)
-                .map(|w| Force::new(Vec3::new(w[0], w[1], w[2]), Vec3::new(w[3], w[4], w[5])))
-                .collect(),
-        })
-        .collect())
+    crate::error::ensure_finite("loads", rows)
+}
+
+/// One sample's loads (`body_count × 6` values) into `loads`.
+fn fill_loads(loads: &mut BodyForces, sample: &[f64]) {
+    for (f, w) in loads.per_body.iter_mut().zip(sample.chunks_exact(6)) {
+        *f = Force::new(Vec3::new(w[0], w[1], w[2]), Vec3::new(w[3], w[4], w[5]));
+    }
+}
+
+/// Runs `per_sample(data, scratch, k, row)` on every sample, over chunks of [`CHUNK`]
+/// rows of `out`, with one [`TreeData`] and one `scratch()` per chunk. On the calling
+/// thread when rayon has one thread or the trial is one chunk (a short trial then
+/// pays no hand-over to the pool, about as much as its RNEA on a loaded host).
+fn for_each_sample_with<S, I, F>(
+    model: &TreeModel,
+    n: usize,
+    width: usize,
+    out: &mut [f64],
+    scratch: I,
+    per_sample: F,
+) where
+    I: Fn() -> S + Sync,
+    F: Fn(&mut TreeData, &mut S, usize, &mut [f64]) + Sync,
+{
+    let run_chunk = |chunk: usize, rows: &mut [f64]| {
+        let (mut data, mut s) = (TreeData::new(model), scratch());
+        for (i, row) in rows.chunks_exact_mut(width).enumerate() {
+            let k = chunk * CHUNK + i;
+            if k < n {
+                per_sample(&mut data, &mut s, k, row);
+            }
+        }
+    };
+    if n <= CHUNK || rayon::current_num_threads() == 1 {
+        // The whole trial as chunk 0 (sample k at row k): the same per-sample results.
+        run_chunk(0, out);
+        return;
+    }
+    out.par_chunks_mut(width * CHUNK)
+        .enumerate()
+        .for_each(|(chunk, rows)| run_chunk(chunk, rows));
 }
 
 fn for_each_sample<F>(model: &TreeModel, n: usize, width: usize, out: &mut [f64], per_sample: F)
 where
     F: Fn(&mut TreeData, usize, &mut [f64]) + Sync,
 {
-    out.par_chunks_mut(width * CHUNK)
-        .enumerate()
-        .for_each(|(chunk, rows)| {
-            let mut data = TreeData::new(model);
-            for (i, row) in rows.chunks_exact_mut(width).enumerate() {
-                let k = chunk * CHUNK + i;
-                if k < n {
-                    per_sample(&mut data, k, row);
-                }
-            }
-        });
+    for_each_sample_with(
+        model,
+        n,
+        width,
+        out,
+        || (),
+        |data, _, k, row| per_sample(data, k, row),
+    );
 }
 
 /// Checks a trial's states (and loads): `n` rows of `dof` finite values each.
@@ -114,6 +157,35 @@ pub fn inverse_dynamics(
     for_each_sample(model, n, dof, &mut out, |data, k, row| {
         let r = k * dof..(k + 1) * dof;
         let f = loads.map(|l| &l[k]);
+        rnea(model, data, &q[r.clone()], &qd[r.clone()], &qdd[r], f);
+        row.copy_from_slice(&data.tau);
+    });
+    Ok(out)
+}
+
+/// [`inverse_dynamics`] with the loads as `n × body_count × 6` values `(nx, ny, nz, fx,
+/// fy, fz)` (ground coordinates, moment about the ground origin; what
+/// [`loads_from_rows`] reads), read into one buffer per worker instead of one
+/// [`BodyForces`] allocated per sample.
+pub fn inverse_dynamics_rows(
+    model: &TreeModel,
+    state: [&[f64]; 3],
+    loads: Option<&[f64]>,
+) -> Result<Vec<f64>> {
+    let [q, qd, qdd] = state;
+    let n = check_trial(model, q, qd, qdd, None)?;
+    if let Some(rows) = loads {
+        check_load_rows(model, rows, n)?;
+    }
+    let (dof, nb) = (model.dof(), model.body_count());
+    let mut out = vec![0.0; n * dof];
+    let scratch = || BodyForces::zeros(nb);
+    for_each_sample_with(model, n, dof, &mut out, scratch, |data, buf, k, row| {
+        let r = k * dof..(k + 1) * dof;
+        let f = loads.map(|rows| {
+            fill_loads(buf, &rows[k * nb * 6..(k + 1) * nb * 6]);
+            &*buf
+        });
         rnea(model, data, &q[r.clone()], &qd[r.clone()], &qdd[r], f);
         row.copy_from_slice(&data.tau);
     });
