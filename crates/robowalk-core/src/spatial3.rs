@@ -351,14 +351,29 @@ pub fn mul_t_axis(r: &Mat3, k: usize, v: &Vec3) -> Vec3 {
 /// values as [`mat_mul`], whose other terms are exact zeros).
 #[inline(always)]
 pub fn mat_mul_axis(a: &Mat3, k: usize, e: &Mat3) -> Mat3 {
-    let (i, j) = ((k + 1) % 3, (k + 2) % 3);
     let (ac, ec) = (&a.data.0, &e.data.0);
-    let (c, s) = (ec[i][i], ec[i][j]);
-    let (ai, aj) = (ac[i], ac[j]);
-    let mut cols = *ac;
-    cols[i] = [0, 1, 2].map(|r| ai[r] * c + aj[r] * s);
-    cols[j] = [0, 1, 2].map(|r| aj[r] * c - ai[r] * s);
-    Mat3::from_data(nalgebra::ArrayStorage(cols))
+    let col = |x: usize| Vec3::new(ac[x][0], ac[x][1], ac[x][2]);
+    // Columns i, j of A E from E's in-plane entries c = E_ii, s = E_ji.
+    let plane = |i: usize, j: usize| {
+        let (c, s, ai, aj) = (ec[i][i], ec[i][j], col(i), col(j));
+        (ai * c + aj * s, aj * c - ai * s)
+    };
+    let from_columns =
+        |c0: Vec3, c1: Vec3, c2: Vec3| Mat3::new(c0.x, c1.x, c2.x, c0.y, c1.y, c2.y, c0.z, c1.z, c2.z);
+    match k {
+        0 => {
+            let (c1, c2) = plane(1, 2);
+            from_columns(col(0), c1, c2)
+        }
+        1 => {
+            let (c2, c0) = plane(2, 0);
+            from_columns(c0, col(1), c2)
+        }
+        _ => {
+            let (c0, c1) = plane(0, 1);
+            from_columns(c0, c1, col(2))
+        }
+    }
 }
 
 /// The rotation by `angle` about the unit vector `a`: `I + sin θ K + (1 − cos θ) K²`.
