@@ -86,7 +86,11 @@ def opensim_rows() -> None:
     model = robowalk.ExactModel.from_osim(datasets.WALK3D_MODEL)
     gait = robowalk.Gait.from_opensim(datasets.WALK3D_MOTION, datasets.WALK3D_GRF, model=model)
     loads = gait.load_wrenches(model)
-    ours = best(lambda: model.inverse_dynamics(gait.q, gait.qd, gait.qdd, loads)) / gait.n_samples
+    # Both sides timed over windows of about the same length (OpenSim's loop over the
+    # walk takes ~100 robowalk calls), so that a loaded host interrupts both alike.
+    walk = (gait.q, gait.qd, gait.qdd, loads)
+    ours = best(lambda: model.inverse_dynamics(*walk), repeat=5, number=100)
+    ours /= gait.n_samples
     om = osim.Model(str(datasets.WALK3D_MODEL))
     for f in om.getForceSet():
         f.set_appliesForce(False)

@@ -498,6 +498,8 @@ def _ready(
     """The states (and loads) when they are already what the core reads: C-contiguous
     float64 ``(n, dof)`` arrays (and an ``(n, n_bodies, 6)`` one), so that a trial's
     inverse dynamics skips the conversions (the core checks the values itself)."""
+    if type(q) is not np.ndarray or q.ndim != 2:  # one state, lists: the checked path
+        return None
     arrays = [q, qd, qdd] if loads is None else [q, qd, qdd, loads]
     if not all(type(a) is np.ndarray for a in arrays):
         return None
