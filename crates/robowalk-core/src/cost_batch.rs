@@ -12,11 +12,11 @@
 //! Designs that move the attachment points (§12) go through the scalar path.
 
 use crate::augmented::{Precompute, SampleContext, LEFT, RIGHT};
-use crate::cost::{evaluate, CostSpec, CostTerms, Evaluation, Objective};
+use crate::cost::{evaluate, Constraints, CostSpec, CostTerms, Evaluation, Objective};
 use crate::robot::dynamics::{lane_forces, LaneForces, LaneGeometry};
 use crate::robot::kinematics::{lane_kinematics, LaneKinematics, LaneLengths};
 use crate::robot::{Chord, Design, LegGeometry};
-use crate::simd::{F8, LANES, V8};
+use crate::simd::{LaneMask, Real, F8, LANES, M8, V8};
 use crate::spatial::Vec2;
 
 /// Scores `designs` (any number) over `window` into `out`, eight at a time.
@@ -68,6 +68,20 @@ fn evaluate_lanes(
     }
     #[cfg(target_arch = "x86_64")]
     dispatch!("avx512f", "avx2");
+    portable(pre, window, designs, spec, out)
+}
+
+/// [`kernel`] for the baseline target. A function of its own, so that the dispatcher's
+/// stack frame does not hold a copy of the kernel's (large in unoptimized builds, where
+/// a test thread's 2 MiB stack holds only two).
+#[inline(never)]
+fn portable(
+    pre: &Precompute,
+    window: &[SampleContext],
+    designs: &[Design],
+    spec: &CostSpec,
+    out: &mut [Evaluation],
+) {
     kernel(pre, window, designs, spec, out)
 }
 
@@ -92,21 +106,22 @@ fn lane_geometry(pre: &Precompute, designs: &[Design]) -> (LaneGeometry<F8>, Lan
     (lanes, LaneLengths::new(l, r), std::array::from_fn(|i| g[i].ll1))
 }
 
-/// One leg's kinematics per lane, its reach shortfall, and whether it reaches.
+/// One leg's kinematics per lane, its reach shortfall, and where it reaches.
 struct LegLanes {
     kin: LaneKinematics<F8>,
     shortfall: F8,
-    reaches: [bool; LANES],
+    reaches: M8,
 }
 
-/// `robot::leg_kinematics` on lanes, reach included.
+/// `robot::leg_kinematics` on lanes, reach included: a lane reaches unless its
+/// shortfall is `> 0` or `P = 0`.
 #[inline(always)]
 fn leg_lanes(len: &LaneLengths<F8>, chord: &Chord) -> LegLanes {
     let shortfall = len.shortfall(F8::splat(chord.p));
     LegLanes {
         kin: lane_kinematics(len, chord),
         shortfall,
-        reaches: std::array::from_fn(|i| !(shortfall.0[i] > 0.0 || chord.p == 0.0)),
+        reaches: !shortfall.gt(F8::splat(0.0)) & M8::splat(chord.p != 0.0),
     }
 }
 
@@ -125,6 +140,38 @@ fn solve_leg(
     lane_forces(g, &k.kin, ctx.o.acc, ctx.e[leg].acc, gravity, seat)
 }
 
+/// Both legs' forces `(left, right)` at sample `ctx`: the swing leg first (motor off),
+/// then the stance leg holding the seat support `target` less the swing leg's share
+/// (docs/model.md §7); both free in double support. Both legs' kinematics come in
+/// computed (the two independent chains overlap in the pipeline).
+#[inline(always)]
+fn solve_legs(
+    g: &LaneGeometry<F8>,
+    (kl, kr): (&LegLanes, &LegLanes),
+    ctx: &SampleContext,
+    gravity: Vec2,
+    target: f64,
+) -> (LaneForces<F8>, LaneForces<F8>) {
+    // Direct calls, no closures: a closure is compiled apart, without the kernel's
+    // target features.
+    match ctx.phase.stance() {
+        Some(LEFT) => {
+            let free = solve_leg(g, kr, ctx, RIGHT, gravity, None);
+            let held = solve_leg(g, kl, ctx, LEFT, gravity, Some(F8::splat(target) - free.seat.y));
+            (held, free)
+        }
+        Some(_) => {
+            let free = solve_leg(g, kl, ctx, LEFT, gravity, None);
+            let held = solve_leg(g, kr, ctx, RIGHT, gravity, Some(F8::splat(target) - free.seat.y));
+            (free, held)
+        }
+        None => (
+            solve_leg(g, kl, ctx, LEFT, gravity, None),
+            solve_leg(g, kr, ctx, RIGHT, gravity, None),
+        ),
+    }
+}
+
 /// The knee torques of the folded point map (as `augmented::fast_knee_torques` at the
 /// default attachments): `τ₀ + Σ row_i f_i`, summed in the same order.
 #[inline(always)]
@@ -134,6 +181,98 @@ fn knee_torque(tau0: f64, row: &[f64; 6], f: [F8; 6]) -> F8 {
         s = s + F8::splat(row[i]) * f[i];
     }
     F8::splat(tau0) + s
+}
+
+/// [`CostTerms`], the violation and the finiteness of a batch, one lane per design,
+/// accumulated in the scalar cost's order. A term is added where `ok` (the lanes that
+/// reach) and `+0` elsewhere: every sum starts at `+0` and only grows by values `≥ 0`
+/// (or NaN), and `x + 0 = x` for such `x`, so each lane's sums are bit-identical to
+/// the scalar ones.
+struct LaneTerms {
+    fx2: F8,
+    tm_stance2: F8,
+    knee2: F8,
+    tm_left2: F8,
+    tm_right2: F8,
+    /// Counts, exact in `f64`.
+    samples: F8,
+    stance_samples: F8,
+    violation: F8,
+    finite: M8,
+}
+
+impl LaneTerms {
+    /// No samples yet; the violation starts at the LL₁ shortfall (`c.ll1`).
+    fn new(ll1: &[f64; LANES], c: &Constraints) -> LaneTerms {
+        let zero = F8::splat(0.0);
+        LaneTerms {
+            fx2: zero,
+            tm_stance2: zero,
+            knee2: zero,
+            tm_left2: zero,
+            tm_right2: zero,
+            samples: zero,
+            stance_samples: zero,
+            violation: F8::from_fn(|i| {
+                if c.ll1 && ll1[i] < c.ll1_min {
+                    (c.ll1_min - ll1[i]) / c.ll1_scale
+                } else {
+                    0.0
+                }
+            }),
+            finite: M8::splat(true),
+        }
+    }
+
+    /// `x` added where `mask`.
+    #[inline(always)]
+    fn add(sum: &mut F8, mask: M8, x: F8) {
+        *sum = *sum + F8::select(mask, x, F8::splat(0.0));
+    }
+
+    /// §9's θ₂ limit on each leg (left, then right) where `ok`: `(θ₂,min − |θ₂|)/scale`
+    /// with `|θ₂| = acos(cos θ₂)`; the arc cosine lane by lane, only where violated.
+    #[inline(always)]
+    fn theta2(&mut self, legs: [&LegLanes; 2], ok: M8, c: &Constraints, cos_min: F8) {
+        for k in legs {
+            let cos2 = k.kin.cos_theta2;
+            let over = ok & cos2.gt(cos_min);
+            if over.any() {
+                for i in (0..LANES).filter(|&i| over.lane(i)) {
+                    self.violation.0[i] += (c.theta2_min - cos2.0[i].min(1.0).acos()) / c.theta2_scale;
+                }
+            }
+        }
+    }
+
+    /// The stance leg's motor torque `tm`: its square, and §9's seat limit
+    /// `(Tm,min − |Tm|)/scale` where `|Tm| < Tm,min`.
+    #[inline(always)]
+    fn stance(&mut self, tm: F8, ok: M8, c: &Constraints) {
+        Self::add(&mut self.stance_samples, ok, F8::splat(1.0));
+        Self::add(&mut self.tm_stance2, ok, tm * tm);
+        if c.seat {
+            let short = ok & tm.abs().lt(F8::splat(c.tm_min));
+            if short.any() {
+                let v = (F8::splat(c.tm_min) - tm.abs()) / F8::splat(c.tm_scale);
+                Self::add(&mut self.violation, short, v);
+            }
+        }
+    }
+
+    /// Lane `i`'s terms and violation, and whether they are finite.
+    fn lane(&self, i: usize) -> (CostTerms, f64, bool) {
+        let t = CostTerms {
+            fx2: self.fx2.0[i],
+            tm_stance2: self.tm_stance2.0[i],
+            knee2: self.knee2.0[i],
+            tm_left2: self.tm_left2.0[i],
+            tm_right2: self.tm_right2.0[i],
+            samples: self.samples.0[i] as usize,
+            stance_samples: self.stance_samples.0[i] as usize,
+        };
+        (t, self.violation.0[i], self.finite.lane(i))
+    }
 }
 
 /// The body of every kernel: `cost::evaluate` for up to [`LANES`] designs.
@@ -147,99 +286,51 @@ fn kernel(
 ) {
     let (g, len, ll1) = lane_geometry(pre, designs);
     let c = &spec.constraints;
-    let mut violation = [0.0f64; LANES];
-    for (v, ll1) in violation.iter_mut().zip(ll1) {
-        if c.ll1 && ll1 < c.ll1_min {
-            *v += (c.ll1_min - ll1) / c.ll1_scale;
-        }
-    }
-    let cos_theta2_min = c.theta2_min.cos();
+    let mut t = LaneTerms::new(&ll1, c);
+    let cos_theta2_min = F8::splat(c.theta2_min.cos());
     let with_knees = spec.objective == Objective::HumanInTheLoop && spec.weights.knee != 0.0;
     let target = pre.support_target();
-    let mut t = [CostTerms::default(); LANES];
-    let mut finite = [true; LANES];
     for ctx in window {
-        let kin = [
-            leg_lanes(&len, &ctx.chords[LEFT]),
-            leg_lanes(&len, &ctx.chords[RIGHT]),
-        ];
-        // Direct calls, no closures: a closure is compiled apart, without the kernel's
-        // target features.
-        let gravity = pre.gravity;
-        let stance = ctx.phase.stance();
-        let (fl, fr) = match stance {
-            Some(s) => {
-                let free = solve_leg(&g, &kin[1 - s], ctx, 1 - s, gravity, None);
-                let held = solve_leg(
-                    &g,
-                    &kin[s],
-                    ctx,
-                    s,
-                    gravity,
-                    Some(F8::splat(target) - free.seat.y),
-                );
-                if s == LEFT {
-                    (held, free)
-                } else {
-                    (free, held)
-                }
-            }
-            None => (
-                solve_leg(&g, &kin[LEFT], ctx, LEFT, gravity, None),
-                solve_leg(&g, &kin[RIGHT], ctx, RIGHT, gravity, None),
-            ),
-        };
+        let kl = leg_lanes(&len, &ctx.chords[LEFT]);
+        let kr = leg_lanes(&len, &ctx.chords[RIGHT]);
+        let ok = kl.reaches & kr.reaches;
+        // Where a leg cannot reach, only the reach shortfall counts.
+        if c.reach && (!ok).any() {
+            let v =
+                (kl.shortfall + kr.shortfall).max(F8::splat(f64::MIN_POSITIVE)) / F8::splat(c.reach_scale);
+            LaneTerms::add(&mut t.violation, !ok, v);
+        }
+        if !ok.any() {
+            continue;
+        }
+        if c.theta2 {
+            t.theta2([&kl, &kr], ok, c, cos_theta2_min);
+        }
+        let (fl, fr) = solve_legs(&g, (&kl, &kr), ctx, pre.gravity, target);
         let seat = fl.seat + fr.seat;
-        let knees = if with_knees {
+        let fx = seat.x;
+        LaneTerms::add(&mut t.samples, ok, F8::splat(1.0));
+        LaneTerms::add(&mut t.fx2, ok, fx * fx);
+        LaneTerms::add(&mut t.tm_left2, ok, fl.tm * fl.tm);
+        LaneTerms::add(&mut t.tm_right2, ok, fr.tm * fr.tm);
+        match ctx.phase.stance() {
+            Some(LEFT) => t.stance(fl.tm, ok, c),
+            Some(_) => t.stance(fr.tm, ok, c),
+            None => {}
+        }
+        if with_knees {
             let (feet_l, feet_r) = (-fl.b, -fr.b);
             let f = [seat.x, seat.y, feet_l.x, feet_l.y, feet_r.x, feet_r.y];
-            Some([
-                knee_torque(ctx.knee_tau0[LEFT], &ctx.knee_point_map[LEFT], f),
-                knee_torque(ctx.knee_tau0[RIGHT], &ctx.knee_point_map[RIGHT], f),
-            ])
-        } else {
-            None
-        };
-        // Each lane adds what the scalar code adds, in the same order.
-        for i in 0..LANES {
-            if !(kin[LEFT].reaches[i] && kin[RIGHT].reaches[i]) {
-                let shortfall = kin[LEFT].shortfall.0[i] + kin[RIGHT].shortfall.0[i];
-                if c.reach {
-                    violation[i] += shortfall.max(f64::MIN_POSITIVE) / c.reach_scale;
-                }
-                continue;
-            }
-            if c.theta2 {
-                for k in &kin {
-                    let cos2 = k.kin.cos_theta2.0[i];
-                    if cos2 > cos_theta2_min {
-                        violation[i] += (c.theta2_min - cos2.min(1.0).acos()) / c.theta2_scale;
-                    }
-                }
-            }
-            let tm = [fl.tm.0[i], fr.tm.0[i]];
-            let fx = seat.x.0[i];
-            let ti = &mut t[i];
-            ti.samples += 1;
-            ti.fx2 += fx * fx;
-            ti.tm_left2 += tm[LEFT] * tm[LEFT];
-            ti.tm_right2 += tm[RIGHT] * tm[RIGHT];
-            if let Some(s) = stance {
-                ti.stance_samples += 1;
-                ti.tm_stance2 += tm[s] * tm[s];
-                if c.seat && tm[s].abs() < c.tm_min {
-                    violation[i] += (c.tm_min - tm[s].abs()) / c.tm_scale;
-                }
-            }
-            if let Some([kl, kr]) = knees {
-                let (kl, kr) = (kl.0[i], kr.0[i]);
-                ti.knee2 += kl * kl + kr * kr;
-            }
-            finite[i] &= fx.is_finite() && tm[LEFT].is_finite() && tm[RIGHT].is_finite();
+            let kl = knee_torque(ctx.knee_tau0[LEFT], &ctx.knee_point_map[LEFT], f);
+            let kr = knee_torque(ctx.knee_tau0[RIGHT], &ctx.knee_point_map[RIGHT], f);
+            LaneTerms::add(&mut t.knee2, ok, kl * kl + kr * kr);
         }
+        let finite = fx.finite() & fl.tm.finite() & fr.tm.finite();
+        t.finite = t.finite & (finite | !ok);
     }
     for (i, slot) in out.iter_mut().enumerate().take(designs.len()) {
-        *slot = spec.finish(t[i], violation[i], finite[i]);
+        let (terms, violation, finite) = t.lane(i);
+        *slot = spec.finish(terms, violation, finite);
     }
 }
 
@@ -308,7 +399,7 @@ mod tests {
         let spec = CostSpec::new(Objective::HumanInTheLoop);
         let mut a = vec![Evaluation::WORST; LANES];
         let mut b = vec![Evaluation::WORST; LANES];
-        kernel(&pre, &pre.samples, &designs, &spec, &mut a);
+        portable(&pre, &pre.samples, &designs, &spec, &mut a);
         evaluate_lanes(&pre, &pre.samples, &designs, &spec, &mut b);
         assert_eq!(a, b);
     }

@@ -9,17 +9,41 @@
 //! by the caller). Each lane performs exactly the IEEE operations the scalar code
 //! performs, in the same order (no fused multiply-add: Rust never contracts
 //! `a * b + c`), so a lane's result is bit-identical to the `f64` instance's.
+//!
+//! Comparisons give an [`M8`] of all-ones / all-zeros 64-bit lanes (what `vcmppd`
+//! writes), not `[bool; 8]`: a mask of bytes has to be packed from and unpacked to the
+//! vector registers lane by lane, which the compiler does with scalar code.
 
-use std::ops::{Add, Div, Mul, Neg, Sub};
+use std::ops::{Add, BitAnd, BitOr, Div, Mul, Neg, Not, Sub};
 
 use crate::spatial::Vec2;
+
+/// One comparison result per lane: `bool` for `f64`, [`M8`] for [`F8`].
+pub trait LaneMask: Copy + BitAnd<Output = Self> + BitOr<Output = Self> + Not<Output = Self> {
+    /// Whether any lane is set.
+    fn any(self) -> bool;
+    /// Whether lane `i` is set.
+    fn lane(self, i: usize) -> bool;
+}
+
+impl LaneMask for bool {
+    #[inline(always)]
+    fn any(self) -> bool {
+        self
+    }
+
+    #[inline(always)]
+    fn lane(self, _: usize) -> bool {
+        self
+    }
+}
 
 /// A lane type: one `f64` per design, with IEEE arithmetic lane by lane.
 pub trait Real:
     Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self> + Neg<Output = Self>
 {
     /// One comparison result per lane.
-    type Mask: Copy;
+    type Mask: LaneMask;
 
     /// The same value in every lane.
     fn splat(v: f64) -> Self;
@@ -35,6 +59,11 @@ pub trait Real:
     fn lt(self, o: Self) -> Self::Mask;
     /// `a` where `mask`, else `b`, per lane.
     fn select(mask: Self::Mask, a: Self, b: Self) -> Self;
+    /// `x` is neither infinite nor NaN, per lane (`|x| < ∞`).
+    #[inline(always)]
+    fn finite(self) -> Self::Mask {
+        self.abs().lt(Self::splat(f64::INFINITY))
+    }
 }
 
 impl Real for f64 {
@@ -120,13 +149,73 @@ impl F8 {
     }
 
     #[inline(always)]
-    fn compare(self, o: F8, f: impl Fn(f64, f64) -> bool) -> [bool; LANES] {
-        std::array::from_fn(|i| f(self.0[i], o.0[i]))
+    fn compare(self, o: F8, f: impl Fn(f64, f64) -> bool) -> M8 {
+        M8::from_fn(|i| f(self.0[i], o.0[i]))
+    }
+}
+
+/// One comparison result per lane of [`F8`]: all ones (set) or all zeros.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(C, align(64))]
+pub struct M8(pub [u64; LANES]);
+
+impl M8 {
+    /// Lane `i` is set when `f(i)`.
+    #[inline(always)]
+    pub fn from_fn(mut f: impl FnMut(usize) -> bool) -> M8 {
+        M8(std::array::from_fn(|i| if f(i) { u64::MAX } else { 0 }))
+    }
+
+    /// Every lane set to `v`.
+    #[inline(always)]
+    pub fn splat(v: bool) -> M8 {
+        M8::from_fn(|_| v)
+    }
+
+    #[inline(always)]
+    fn zip(self, o: M8, f: impl Fn(u64, u64) -> u64) -> M8 {
+        M8(std::array::from_fn(|i| f(self.0[i], o.0[i])))
+    }
+}
+
+impl BitAnd for M8 {
+    type Output = M8;
+    #[inline(always)]
+    fn bitand(self, o: M8) -> M8 {
+        self.zip(o, |a, b| a & b)
+    }
+}
+
+impl BitOr for M8 {
+    type Output = M8;
+    #[inline(always)]
+    fn bitor(self, o: M8) -> M8 {
+        self.zip(o, |a, b| a | b)
+    }
+}
+
+impl Not for M8 {
+    type Output = M8;
+    #[inline(always)]
+    fn not(self) -> M8 {
+        M8(self.0.map(|a| !a))
+    }
+}
+
+impl LaneMask for M8 {
+    #[inline(always)]
+    fn any(self) -> bool {
+        self.0.iter().fold(0, |a, &b| a | b) != 0
+    }
+
+    #[inline(always)]
+    fn lane(self, i: usize) -> bool {
+        self.0[i] != 0
     }
 }
 
 impl Real for F8 {
-    type Mask = [bool; LANES];
+    type Mask = M8;
 
     #[inline(always)]
     fn splat(v: f64) -> F8 {
@@ -149,18 +238,22 @@ impl Real for F8 {
     }
 
     #[inline(always)]
-    fn gt(self, o: F8) -> [bool; LANES] {
+    fn gt(self, o: F8) -> M8 {
         self.compare(o, |a, b| a > b)
     }
 
     #[inline(always)]
-    fn lt(self, o: F8) -> [bool; LANES] {
+    fn lt(self, o: F8) -> M8 {
         self.compare(o, |a, b| a < b)
     }
 
+    /// A bitwise blend (`vblendvpd` or and/andn/or), exact for every value.
     #[inline(always)]
-    fn select(mask: [bool; LANES], a: F8, b: F8) -> F8 {
-        F8(std::array::from_fn(|i| if mask[i] { a.0[i] } else { b.0[i] }))
+    fn select(mask: M8, a: F8, b: F8) -> F8 {
+        F8(std::array::from_fn(|i| {
+            let m = mask.0[i];
+            f64::from_bits((a.0[i].to_bits() & m) | (b.0[i].to_bits() & !m))
+        }))
     }
 }
 

@@ -81,7 +81,7 @@ pub fn signed_reach_shortfall(l: f64, r: f64, p: f64) -> f64 {
 /// E relative to O: everything about a leg's two end points that no design changes.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Chord {
-    /// `d = E − O` (m), `P = |d|`, `P²`, `1/P`.
+    /// `d = E − O` (m), `P = |d|`, `P²`, `1/P`, `1/(2P)` (as `0.5 · (1/P)`).
     pub d: Vec2,
     /// See `d`.
     pub p: f64,
@@ -89,6 +89,8 @@ pub struct Chord {
     pub p2: f64,
     /// See `d`.
     pub inv_p: f64,
+    /// See `d`.
+    pub half_inv_p: f64,
     /// `Ė − Ȯ` (m/s).
     pub w: Vec2,
     /// `Ë − Ö` (m/s²).
@@ -107,6 +109,7 @@ impl Chord {
             p,
             p2,
             inv_p: 1.0 / p,
+            half_inv_p: 0.5 * (1.0 / p),
             w: e.vel - o.vel,
             z: e.acc - o.acc,
         }
@@ -238,7 +241,8 @@ pub fn lane_kinematics<T: Real>(len: &LaneLengths<T>, chord: &Chord) -> LaneKine
     let (l, r) = (len.l, len.r);
     let (p, inv_p) = (s(chord.p), s(chord.inv_p));
     let (d, w) = (V2::<T>::splat(chord.d), V2::<T>::splat(chord.w));
-    let a = (len.l2_minus_r2 + s(chord.p2)) * s(0.5) * inv_p;
+    // `(x · 0.5) · (1/P)` is `x · (0.5 · (1/P))` bit for bit: halving is exact.
+    let a = (len.l2_minus_r2 + s(chord.p2)) * s(chord.half_inv_p);
     let h = (len.l2 - a * a).max(s(0.0)).sqrt();
     let e1 = (d.scale(a) + d.perp().scale(h)).scale(inv_p * len.inv_l);
     let e2 = (d - e1.scale(l)).scale(len.inv_r);
