@@ -26,7 +26,7 @@ use robowalk_core::human::crba::mass_matrix;
 use robowalk_core::human::newton_euler::newton_euler;
 use robowalk_core::human::rnea::rnea;
 use robowalk_core::human::{Data, HumanModel};
-use robowalk_core::pso::{Bounds, PsoSettings, Swarm};
+use robowalk_core::pso::{Bounds, PsoSettings, Score, Swarm};
 use robowalk_core::robot::{Design, LegGeometry};
 use robowalk_core::simd::LANES;
 use robowalk_core::strategy::{objective, run, window_samples, Strategy};
@@ -289,8 +289,35 @@ fn pso(c: &mut Criterion, s: &Setting) {
     g.bench_function("iteration_500", |b| {
         b.iter_batched_ref(|| swarm.clone(), |sw| sw.step(&f), BatchSize::LargeInput)
     });
+    // The swarm's own work (moves with their random numbers, the design vectors,
+    // personal and swarm bests, the guides) with an objective that costs next to
+    // nothing: what a run spends beside J₃. On one thread (CPU time, no waiting for a
+    // second one), UPDATE_STEPS iterations per call on one swarm flying on; the summary
+    // compares it with `threads/hmil_paper/1`.
+    let free = |x: &[f64]| Score {
+        cost: x[0] + x[1] + x[2] + x[3],
+        violation: 0.0,
+    };
+    let mut bare = Swarm::new(Setting::bounds(), Setting::settings()).expect("swarm");
+    bare.evaluate(&free);
+    let one = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .expect("thread pool");
+    g.bench_function(format!("update_500x{UPDATE_STEPS}"), |b| {
+        b.iter(|| {
+            one.install(|| {
+                for _ in 0..UPDATE_STEPS {
+                    bare.step(&free);
+                }
+            })
+        })
+    });
     g.finish();
 }
+
+/// Iterations per timed call of `pso/update_500x…`.
+const UPDATE_STEPS: usize = 10;
 
 fn strategies(c: &mut Criterion, s: &Setting) {
     let cases = [
@@ -470,6 +497,22 @@ fn summary(s: &Setting, since: SystemTime) {
             t / (PARTICLES as f64 * n)
         ));
     }
+    let update = get(&format!("pso/update_500x{UPDATE_STEPS}")).map(|t| t / UPDATE_STEPS as f64);
+    if let Some(u) = update {
+        line(format!(
+            "PSO swarm update alone (500 particles, free objective, one thread): {:.1} µs per \
+             iteration",
+            u / 1e3
+        ));
+    }
+    if let (Some(u), Some(h)) = (update, get("threads/hmil_paper/1")) {
+        let share = u * (Setting::settings().iterations + 1) as f64 / h;
+        line(format!(
+            "swarm update in an HMIL run on one thread: {:.1} % (target < 5 %: {})",
+            100.0 * share,
+            met(share < 0.05)
+        ));
+    }
     for id in [
         "strategy/hmil_paper",
         "strategy/whole_gait_paper",
@@ -518,6 +561,11 @@ fn summary(s: &Setting, since: SystemTime) {
             t1 / t2,
             met(t1 / t2 >= 1.8)
         ));
+        line(format!(
+            "HMIL on 2 threads ≤ 25 ms: {}; 1 → 2 threads ≥ 1.9×: {}",
+            met(t2 <= 25e6),
+            met(t1 / t2 >= 1.9)
+        ));
     }
     if let (Some(t1), Some(t2)) = (
         get("threads/control_os_threads/1"),
@@ -533,6 +581,10 @@ fn summary(s: &Setting, since: SystemTime) {
         line(format!(
             "J3 fast path (as the PSO runs it, 8 designs at once) ≤ 30 ns per particle-sample on one thread: {}",
             met(t / (LANES as f64 * n) <= 30.0)
+        ));
+        line(format!(
+            "J3 fast path ≤ 12 ns per particle-sample on one thread: {}",
+            met(t / (LANES as f64 * n) <= 12.0)
         ));
     }
     if !lines.is_empty() {

@@ -767,11 +767,81 @@ pub struct PsoOutcome<S> {
     pub basins: Vec<Basin<S>>,
 }
 
+/// The swarm runs at most this many iterations inside the thread pool before the
+/// progress callback sees them (each in turn, on the calling thread): the pool is
+/// entered once per block, not once per iteration.
+pub(crate) const BLOCK_ITERATIONS: usize = 20;
+/// ... or for at most about this long (s, and one iteration), so the callback (and
+/// Ctrl-C) is heard from at least this often.
+pub(crate) const BLOCK_SECONDS: f64 = 0.02;
+
+/// What one iteration of a block left for the calling thread: the progress report, and
+/// the swarms' bests then (the basins if the callback stops the run there).
+struct Seen<S> {
+    progress: Progress,
+    swarm_bests: Vec<(S, Vec<f64>)>,
+}
+
+/// The state of [`minimize`]'s loop between blocks.
+struct Run<S> {
+    history: Vec<HistoryEntry<S>>,
+    done: usize,
+    /// The basins at the merge, once merged.
+    merged: Option<Vec<Basin<S>>>,
+    /// Why the block ended early (stall or time budget), if it did.
+    stop: Option<StopReason>,
+}
+
+/// Up to [`BLOCK_ITERATIONS`] iterations (or [`BLOCK_SECONDS`]) of `swarm` in the
+/// thread pool; stops early when the run stalls or runs out of time.
+fn run_block<F: BatchObjective + ?Sized>(
+    f: &F,
+    swarm: &mut Swarm<F::Score>,
+    run: &mut Run<F::Score>,
+    start: Instant,
+) -> Vec<Seen<F::Score>> {
+    let settings = swarm.settings;
+    rayon::scope(|_| {
+        let block = Instant::now();
+        let mut seen = Vec::with_capacity(BLOCK_ITERATIONS.min(settings.iterations - run.done));
+        while run.done < settings.iterations {
+            if settings.merge_after == Some(run.done) && swarm.settings.swarms > 1 {
+                run.merged = Some(basins(&swarm.swarm_bests(), &swarm.bounds, settings.basin_radius));
+                swarm.merge();
+            }
+            swarm.step(f);
+            run.done += 1;
+            run.history.push(swarm.history_entry());
+            seen.push(Seen {
+                progress: swarm.progress(run.done, settings.iterations),
+                swarm_bests: swarm.swarm_bests(),
+            });
+            if stalled(&run.history, settings) {
+                run.stop = Some(StopReason::Stalled);
+            } else if settings.out_of_time(start) {
+                run.stop = Some(StopReason::TimeBudget);
+            }
+            if run.stop.is_some()
+                || seen.len() >= BLOCK_ITERATIONS
+                || block.elapsed().as_secs_f64() >= BLOCK_SECONDS
+            {
+                break;
+            }
+        }
+        seen
+    })
+}
+
 /// Minimizes `f` over `bounds` (Deb's rules on its evaluations). `progress` is called
 /// after every iteration; returning `false` stops the run ([`StopReason::Callback`])
 /// with the best so far (not polished). With `settings.polish > 0` the swarm's best and
 /// each basin's best (the swarms' bests at the merge, or at the end without one) are
 /// polished, and the best polished design is the answer (`polish_basins`).
+///
+/// The swarm runs in blocks of iterations inside the thread pool ([`BLOCK_ITERATIONS`],
+/// [`BLOCK_SECONDS`]); `progress` then sees each of them in turn on the calling thread,
+/// and a stop it asks for gives the run as it was after that iteration, bit for bit
+/// (the block's later iterations are dropped).
 pub fn minimize<F: BatchObjective + ?Sized>(
     f: &F,
     bounds: Bounds,
@@ -781,36 +851,32 @@ pub fn minimize<F: BatchObjective + ?Sized>(
     let start = Instant::now();
     let mut swarm = Swarm::new(bounds, settings)?;
     swarm.evaluate(f);
-    let mut history = vec![swarm.history_entry()];
-    let mut stop = StopReason::Iterations;
-    let mut done = 0;
-    let mut seen = None;
-    while done < settings.iterations {
-        if settings.merge_after == Some(done) && settings.swarms > 1 {
-            seen = Some(basins(&swarm.swarm_bests(), &swarm.bounds, settings.basin_radius));
-            swarm.merge();
-        }
-        swarm.step(f);
-        done += 1;
-        history.push(swarm.history_entry());
-        if !progress(&swarm.progress(done, settings.iterations)) {
-            stop = StopReason::Callback;
-            break;
-        }
-        if stalled(&history, settings) {
-            stop = StopReason::Stalled;
-            break;
-        }
-        if settings.out_of_time(start) {
-            stop = StopReason::TimeBudget;
-            break;
+    let mut run = Run {
+        history: vec![swarm.history_entry()],
+        done: 0,
+        merged: None,
+        stop: None,
+    };
+    let mut stopped = None;
+    while run.done < settings.iterations && run.stop.is_none() && stopped.is_none() {
+        let first = run.done;
+        for (i, seen) in run_block(f, &mut swarm, &mut run, start).into_iter().enumerate() {
+            if !progress(&seen.progress) {
+                stopped = Some((first + i + 1, seen));
+                break;
+            }
         }
     }
+    if let Some((done, seen)) = stopped {
+        return Ok(stopped_outcome(&swarm, run, done, seen, settings, start));
+    }
     let (mut best, mut x) = swarm.best();
-    let mut basins =
-        seen.unwrap_or_else(|| basins(&swarm.swarm_bests(), &swarm.bounds, settings.basin_radius));
+    let mut history = run.history;
+    let mut basins = run
+        .merged
+        .unwrap_or_else(|| basins(&swarm.swarm_bests(), &swarm.bounds, settings.basin_radius));
     let mut evaluations = swarm.evaluations;
-    if settings.polish > 0 && stop != StopReason::Callback {
+    if settings.polish > 0 {
         let p = polish_basins(
             f,
             &swarm.bounds,
@@ -829,11 +895,43 @@ pub fn minimize<F: BatchObjective + ?Sized>(
         x,
         history,
         evaluations,
-        iterations: done,
-        stop,
+        iterations: run.done,
+        stop: run.stop.unwrap_or(StopReason::Iterations),
         wall_time: start.elapsed().as_secs_f64(),
         basins,
     })
+}
+
+/// The run as it was after iteration `done`, where the progress callback stopped it
+/// (`seen`: what that iteration left): its best, history, evaluations and basins, no
+/// polish.
+fn stopped_outcome<S: Fitness>(
+    swarm: &Swarm<S>,
+    mut run: Run<S>,
+    done: usize,
+    seen: Seen<S>,
+    settings: PsoSettings,
+    start: Instant,
+) -> PsoOutcome<S> {
+    run.history.truncate(done + 1);
+    let HistoryEntry { best, x } = run.history[done].clone();
+    // Merged before iteration `m + 1` (`merge_after = m`): by `done` only if `m < done`.
+    let merged = settings.merge_after.is_some_and(|m| m < done);
+    let mut basins = match run.merged {
+        Some(b) if merged => b,
+        _ => basins(&seen.swarm_bests, &swarm.bounds, settings.basin_radius),
+    };
+    record_best(&mut basins, &swarm.bounds, settings.basin_radius, best, &x);
+    PsoOutcome {
+        best,
+        x,
+        history: run.history,
+        evaluations: seen.progress.evaluations,
+        iterations: done,
+        stop: StopReason::Callback,
+        wall_time: start.elapsed().as_secs_f64(),
+        basins,
+    }
 }
 
 /// The polish after the swarm: from the swarm's best and from each basin's best farther
@@ -1168,6 +1266,33 @@ mod tests {
         assert_eq!(out.stop, StopReason::Callback);
         assert_eq!((calls, out.iterations, out.history.len()), (3, 3, 4));
         assert_eq!(out.x, out.history[3].x);
+    }
+
+    #[test]
+    fn a_stop_inside_a_block_gives_the_run_as_it_was_then() {
+        // The swarm runs ahead in blocks of iterations; a stop at iteration k must give
+        // what a run of k iterations gives (best, history, evaluations, basins), also
+        // with several swarms merging before or after k.
+        let f = constrained_rastrigin;
+        for (swarms, merge_after, k) in [(1, None, 7), (4, Some(5), 3), (4, Some(5), 9)] {
+            let bounds = Bounds::new(vec![-5.12; 4], vec![5.12; 4]).unwrap();
+            let settings = |iterations| PsoSettings {
+                particles: 64,
+                iterations,
+                seed: 5,
+                swarms,
+                merge_after,
+                ..PsoSettings::default()
+            };
+            let mut stopped = minimize(&f, bounds.clone(), settings(30), &mut |p| p.iteration < k).unwrap();
+            let mut short = minimize(&f, bounds, settings(k), &mut |_| true).unwrap();
+            assert_eq!(
+                (stopped.stop, short.stop),
+                (StopReason::Callback, StopReason::Iterations)
+            );
+            (stopped.stop, stopped.wall_time, short.wall_time) = (short.stop, 0.0, 0.0);
+            assert!(stopped == short, "{swarms} swarms, stop at {k}");
+        }
     }
 
     #[test]

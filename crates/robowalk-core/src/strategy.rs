@@ -27,7 +27,7 @@ use crate::error::{Error, Result};
 use crate::polish::polish_reaching;
 use crate::pso::{
     basins, minimize, Basin, BatchObjective, Bounds, HistoryEntry, Polished, Progress, PsoSettings,
-    StopReason, Swarm, CHUNK, FIRST_STEP, LAST_STEP,
+    StopReason, Swarm, BLOCK_ITERATIONS, BLOCK_SECONDS, CHUNK, FIRST_STEP, LAST_STEP,
 };
 use crate::robot::Design;
 use crate::simd::LANES;
@@ -362,13 +362,6 @@ fn per_sample(
         basins,
     })
 }
-
-/// Strategy 1's swarm runs at most this many iterations in the thread pool before the
-/// progress callback sees them (each in turn, on the calling thread).
-const BLOCK_ITERATIONS: usize = 20;
-/// ... or for at most about this long (s, and one iteration), so the callback (and
-/// Ctrl-C) is heard from at least this often.
-const BLOCK_SECONDS: f64 = 0.02;
 
 /// How many of strategy 1's per-sample optima, the best on the window, are polished.
 pub const POLISHED_OPTIMA: usize = 2;
