@@ -113,10 +113,13 @@ fn com_accelerations<T: Real>(
     e_acc: Vec2,
 ) -> (V2<T>, V2<T>) {
     let (e1, e1p) = (k.e1, k.e1.perp());
-    // d²/dt² e₁ = e₁' θ̈₁ − e₁ θ̇₁²;  d²/dt² e₁' = −e₁ θ̈₁ − e₁' θ̇₁².
+    // d²/dt² e₁ = e₁' θ̈₁ − e₁ θ̇₁²;  d²/dt² e₁' = −e₁ θ̈₁ − e₁' θ̇₁² = ẑ × d²/dt² e₁.
+    // The perpendicular is exact: its components are the same products and
+    // differences, negated (IEEE rounding is symmetric), so computing them again
+    // would give the same bits.
     let w2 = k.w1 * k.w1;
     let ddot_e1 = e1p.scale(k.a1) - e1.scale(w2);
-    let ddot_e1p = -(e1.scale(k.a1)) - e1p.scale(w2);
+    let ddot_e1p = ddot_e1.perp();
     let o_acc = V2::splat(o_acc);
     let a_g1 = o_acc + ddot_e1.scale(g.g1.x) + ddot_e1p.scale(g.g1.y);
     let a_k = o_acc + ddot_e1.scale(g.l);
