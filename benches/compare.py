@@ -35,10 +35,14 @@ import numpy as np
 
 import robowalk
 from robowalk import _core
+from robowalk.optimize import PAPER_SWARM
 
 # PSO defaults (docs/model.md §10) and the paper's problem size.
 PARTICLES = 500
 ITERATIONS = 100
+# robowalk.optimize at the paper's size with the paper's PSO (one swarm, no polish; the
+# library's default search is larger).
+PAPER = dict(iterations=ITERATIONS, **PAPER_SWARM)
 INERTIA = 0.7298
 COGNITIVE = 1.49618
 SOCIAL = 1.49618
@@ -369,6 +373,8 @@ CHILD = r"""
 import json, sys, time
 import numpy as np
 import robowalk
+from robowalk.optimize import PAPER_SWARM
+PAPER = dict(iterations=100, **PAPER_SWARM)
 model = robowalk.HumanModel.default()
 gait = robowalk.Gait.default(model)
 aug = robowalk.AugmentedModel(model, gait)
@@ -381,7 +387,7 @@ def best(fn, n):
         t0 = time.perf_counter(); r = fn(); out.append((time.perf_counter() - t0, r))
     return min(out, key=lambda t: t[0])
 t_eval, _ = best(lambda: aug.evaluate(designs, objective="hmil"), 10 * repeats)
-t_opt, res = best(lambda: robowalk.optimize(aug, None, "hmil", progress=False), repeats)
+t_opt, res = best(lambda: robowalk.optimize(aug, strategy="hmil", **PAPER, progress=False), repeats)
 print(json.dumps({"evaluate_500": t_eval, "optimize": t_opt, "core_wall_time": res.wall_time,
                   "x": res.x.to_vector().tolist(), "cost": res.fun}))
 """
@@ -494,10 +500,14 @@ def main() -> None:
 
     # -- (c): the whole HMIL optimization ----------------------------------------------
     t_pso_np, (x_np, c_np, v_np) = best_run(lambda: pso_numpy(w), reps)
-    t_opt, res = best_run(lambda: robowalk.optimize(aug, None, "hmil", progress=False), 3 * reps)
-    t_full = best_of(lambda: robowalk.optimize(model, gait, "hmil", progress=False), reps)
+    t_opt, res = best_run(
+        lambda: robowalk.optimize(aug, strategy="hmil", **PAPER, progress=False), 3 * reps
+    )
+    t_full = best_of(
+        lambda: robowalk.optimize(model, gait, strategy="hmil", **PAPER, progress=False), reps
+    )
     t_wg, wg = best_run(
-        lambda: robowalk.optimize(aug, None, "whole-gait", progress=False), 3 * reps
+        lambda: robowalk.optimize(aug, strategy="whole-gait", **PAPER, progress=False), 3 * reps
     )
     # The numpy optimum, scored by robowalk (a second check of the numpy cost).
     c_np_rw = float(aug.evaluate(x_np[None, :], objective="hmil")["cost"][0])
