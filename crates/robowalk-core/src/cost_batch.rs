@@ -184,10 +184,11 @@ fn knee_torque(tau0: f64, row: &[f64; 6], f: [F8; 6]) -> F8 {
 }
 
 /// [`CostTerms`], the violation and the finiteness of a batch, one lane per design,
-/// accumulated in the scalar cost's order. A term is added where `ok` (the lanes that
-/// reach) and `+0` elsewhere: every sum starts at `+0` and only grows by values `≥ 0`
-/// (or NaN), and `x + 0 = x` for such `x`, so each lane's sums are bit-identical to
-/// the scalar ones.
+/// accumulated in the scalar cost's order (docs/model.md §9). A term is added where
+/// `ok` (the lanes that reach) and `+0` elsewhere, and `x + 0 = x` for every `x` but
+/// `−0`. No sum is ever `−0`: each starts at `+0` (or a positive LL₁ shortfall), and
+/// in round-to-nearest a sum is `−0` only if both addends are, so each lane's sums
+/// are bit-identical to the scalar ones.
 struct LaneTerms {
     fx2: F8,
     tm_stance2: F8,
