@@ -12,6 +12,10 @@ before and after.
     python benches/cli_timing.py --runs 3 --json /tmp/cli_timing.json
     python benches/cli_timing.py --case compare --versions old=/tmp/old/python new=python
 
+robowalk's modules are compiled to bytecode first (as an installed wheel has them;
+``--no-bytecode`` to time the first run of a fresh checkout where
+``PYTHONDONTWRITEBYTECODE`` is set).
+
 Cases: ``robowalk compare`` (default: tables, the five summary figures, report.html),
 ``--no-figures``, ``--all-figures`` (also each design's four figures), and
 ``python -c "import robowalk"``. Every compare writes into a fresh temporary folder.
@@ -107,6 +111,18 @@ def _version(text: str) -> tuple[str, str]:
     return name, str(Path(path).absolute())
 
 
+def _compile_bytecode(env: dict[str, str] | None) -> None:
+    """Compiles the robowalk package the runs will import to ``__pycache__``, as a wheel's
+    installation does (pip compiles at install). Without it, where
+    ``PYTHONDONTWRITEBYTECODE`` is set (this machine's shell sets it), every run would
+    compile robowalk's modules again: 0.1–0.3 s of CPU time no installed copy pays."""
+    code = "import os, robowalk; print(os.path.dirname(robowalk.__file__))"
+    where = subprocess.run(
+        [sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True
+    ).stdout.strip()
+    subprocess.run([sys.executable, "-m", "compileall", "-q", where], env=env, check=True)
+
+
 def main(argv: list[str] | None = None) -> int:
     """Runs the timings and prints the table.
 
@@ -138,12 +154,21 @@ def main(argv: list[str] | None = None) -> int:
         help="A/B: run every case with PYTHONPATH=DIR for each version, alternated",
     )
     parser.add_argument("--json", type=Path, default=None, help="also save the results here")
+    parser.add_argument(
+        "--no-bytecode",
+        dest="bytecode",
+        action="store_false",
+        help="do not compile robowalk's modules first (each run then compiles them again "
+        "where PYTHONDONTWRITEBYTECODE is set, as in this machine's shell)",
+    )
     args = parser.parse_args(argv)
     cases = args.case or list(CASES)
     versions: dict[str, str | None] = dict(args.versions) if args.versions else {"": None}
-    for path in versions.values():  # warm the file cache once
+    for path in versions.values():
         env = None if path is None else dict(os.environ, PYTHONPATH=path)
-        _once(CASES["import robowalk"], None, env)
+        if args.bytecode:
+            _compile_bytecode(env)
+        _once(CASES["import robowalk"], None, env)  # warm the file cache once
     load_before = os.getloadavg()
     times = measure(args.runs, cases, versions)
     load_after = os.getloadavg()
