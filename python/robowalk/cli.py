@@ -846,31 +846,19 @@ def _id_inputs(args: argparse.Namespace) -> tuple[Any, Any, Any, Path | None, st
     return model, gait, result, grf, "inverse_dynamics.sto"
 
 
-def _read_model(path: Path) -> robowalk.HumanModel | robowalk.ExactModel:
-    """The planar reader's model of a file, or, for a 3D model it refuses, the exact one
-    (the planar reader's error when neither reads it)."""
-    try:
-        return robowalk.HumanModel.from_osim(path, joints="ideal")
-    except robowalk.ModelFileError as planar_error:
-        try:
-            return robowalk.ExactModel.from_osim(path)
-        except robowalk.ModelFileError:
-            raise planar_error from None
-
-
 def _planar_model(path: Path) -> robowalk.HumanModel:
-    """The paper's planar model of a file: the planar reader's ideal-knee reduction, or,
-    for a 3D model it refuses, the sagittal reduction of the exact model (with a note)."""
-    exact = _read_model(path)
-    if isinstance(exact, robowalk.HumanModel):
-        return exact
-    model = exact.sagittal()
-    print(
-        f"{PROG}: note: {Path(path).name} is a 3D model: using its sagittal reduction "
-        f"({model.dof} coordinates; the other {len(exact.coordinate_names) - model.dof} "
-        "frozen at 0; docs/model.md §16.8)",
-        file=sys.stderr,
-    )
+    """The paper's planar model of a file (:func:`robowalk.id_setup.planar_model`), with
+    a note when it is a 3D model's sagittal reduction."""
+    from robowalk.id_setup import planar_model  # the 3D reader, imported on use
+
+    model, exact = planar_model(path)
+    if exact is not None:
+        print(
+            f"{PROG}: note: {Path(path).name} is a 3D model: using its sagittal reduction "
+            f"({model.dof} coordinates; the other {exact.dof - model.dof} "
+            "frozen at 0; docs/model.md §16.8)",
+            file=sys.stderr,
+        )
     return model
 
 
@@ -1862,23 +1850,14 @@ def _exact_info(path: Path) -> dict[str, Any]:
 
 
 def _device_info(exact: robowalk.ExactModel) -> dict[str, Any]:
-    """Whether the device can act on the model as a 3D user (docs/model.md §16.10):
-    the pelvis, knees and ankles found by OpenSim's naming, a six-coordinate base."""
+    """Whether the device can act on the model read exactly (docs/model.md §16.10):
+    the pelvis, knees and ankles found by OpenSim's naming, a floating or planar base."""
     try:
         sides = exact.sides
         for side in ("l", "r"):
             exact.joint_of(f"ankle_angle_{side}")
-        root = next(j for j in exact.spec.joints if j.parent == -1)
-        moving = [a for a in root.axes if a.coordinate >= 0]
-        base = {a.coordinate for a in moving}
-        planar = len(moving) == 3 and sum(a.kind == "rotation" for a in moving) == 1
-        if len(base) != 6 and not planar:
-            raise robowalk.ConfigError(
-                f"joint {root.name!r} between ground and {sides.pelvis!r} has {len(base)} "
-                "coordinates; the contact solve needs six (a floating base) or a planar "
-                "base (one rotation, two translations)"
-            )
-    except (robowalk.RobowalkError, StopIteration) as e:
+        exact._core.base_coordinates()  # the contact solve's own check of the base
+    except robowalk.RobowalkError as e:
         return {"usable": False, "why": str(e) or "no joint to ground"}
     return {"usable": True, "knees": list(sides.knees), "contacts": list(sides.feet)}
 

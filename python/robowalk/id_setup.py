@@ -209,17 +209,41 @@ class InverseDynamicsSetup:
         return result
 
 
+def planar_model(path: str | os.PathLike[str]) -> tuple[HumanModel, ExactModel | None]:
+    """The paper's planar model of a file: the planar reader's (ideal knees), or, for a
+    3D model it refuses, the exact model's sagittal reduction (docs/model.md §16.8).
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The ``.osim`` file.
+
+    Returns
+    -------
+    tuple of (HumanModel, ExactModel or None)
+        The planar model, and the exact model it was reduced from (``None`` when the
+        planar reader read the file).
+
+    Raises
+    ------
+    ModelFileError
+        The planar reader's error when neither reader takes the file.
+    """
+    try:
+        return HumanModel.from_osim(path, joints="ideal"), None
+    except ModelFileError as planar_error:
+        try:
+            exact = ExactModel.from_osim(path)
+        except ModelFileError:
+            raise planar_error from None
+    return exact.sagittal(), exact
+
+
 def _model(path: Path, joints: str) -> HumanModel | ExactModel:
     if joints == "exact":
         return ExactModel.from_osim(path)
     if joints == "ideal":
-        try:
-            return HumanModel.from_osim(path, joints="ideal")
-        except ModelFileError as planar_error:  # a 3D model: its sagittal reduction
-            try:
-                return ExactModel.from_osim(path).sagittal()
-            except ModelFileError:
-                raise planar_error from None
+        return planar_model(path)[0]
     raise ConfigError(f"joints {joints!r}: expected 'exact' or 'ideal'")
 
 

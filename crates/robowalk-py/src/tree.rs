@@ -303,6 +303,12 @@ impl Tree {
         self.inner.total_mass()
     }
 
+    /// The ground joint's coordinates the contact solve balances (six, or a planar
+    /// base's three); an error naming the joint for any other base.
+    fn base_coordinates(&self) -> PyResult<Vec<usize>> {
+        robowalk_core::tree::contact::base_coordinates(&self.inner).map_err(to_py_err)
+    }
+
     #[getter]
     fn gravity(&self) -> (f64, f64, f64) {
         let g = self.inner.gravity;
