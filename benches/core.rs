@@ -190,9 +190,7 @@ fn tree3d(c: &mut Criterion) {
     ] {
         let m = TreeModel::new(&spec).expect("valid fixture");
         let n = m.dof();
-        let state: Vec<f64> = (0..3 * n)
-            .map(|i| ((i * 7919) % 200) as f64 / 100.0 - 1.0)
-            .collect();
+        let state = tree_state(n);
         let (q, rest) = state.split_at(n);
         let (qd, qdd) = rest.split_at(n);
         let mut data = TreeData::new(&m);
@@ -208,6 +206,14 @@ fn tree3d(c: &mut Criterion) {
         });
     }
     g.finish();
+}
+
+/// The `tree3d` benches' state of an `n`-coordinate model: `(q, q̇, q̈)` spread over
+/// [−1, 1).
+fn tree_state(n: usize) -> Vec<f64> {
+    (0..3 * n)
+        .map(|i| ((i * 7919) % 200) as f64 / 100.0 - 1.0)
+        .collect()
 }
 
 fn cost(c: &mut Criterion, s: &Setting) {
@@ -603,6 +609,7 @@ fn summary(s: &Setting, since: SystemTime) {
 /// * `j3_batch8`: 1000 × `evaluate_many` of the `cost/j3_batch8` designs;
 /// * `j3_fast`: 1000 × `cost::evaluate` of the intuitive design;
 /// * `rnea`: 100 000 × `rnea` at the `human/rnea` state;
+/// * `rnea3d`: 100 000 × the 3D `rnea` on gait2392 at the `tree3d/rnea` state;
 /// * `hmil`: one HMIL run at the paper's size (the strategy's own instructions);
 /// * `bits`: prints an FNV hash of the bits of `cost::evaluate` and `evaluate_many` on
 ///   4000 random designs (both objectives, whole walk and window) and of the three
@@ -630,6 +637,19 @@ fn fixed(s: &Setting, what: &str) {
             let mut data = Data::new(m);
             for _ in 0..100_000 {
                 rnea(m, &mut data, black_box(q), black_box(qd), black_box(qdd), None);
+                black_box(data.tau[0]);
+            }
+        }
+        "rnea3d" => {
+            use robowalk_core::test_models::trees;
+            use robowalk_core::tree::{rnea as tree_rnea, TreeData, TreeModel};
+            let m = TreeModel::new(&trees::gait2392()).expect("valid fixture");
+            let state = tree_state(m.dof());
+            let (q, rest) = state.split_at(m.dof());
+            let (qd, qdd) = rest.split_at(m.dof());
+            let mut data = TreeData::new(&m);
+            for _ in 0..100_000 {
+                tree_rnea(&m, &mut data, black_box(q), black_box(qd), black_box(qdd), None);
                 black_box(data.tau[0]);
             }
         }

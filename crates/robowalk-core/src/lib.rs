@@ -46,6 +46,7 @@ pub mod analysis;
 pub mod augmented;
 pub mod cost;
 pub mod cost_batch;
+mod dispatch;
 pub mod error;
 pub mod human;
 pub mod polish;
@@ -60,5 +61,6 @@ pub mod strategy;
 #[cfg(any(test, feature = "fixtures"))]
 pub mod test_models;
 pub mod tree;
+pub mod trig;
 
 pub use error::{Error, Result};

@@ -321,7 +321,7 @@ impl Transform {
     /// Turned by `angle`, origin at `pos`.
     #[inline]
     pub fn new(angle: f64, pos: Vec2) -> Self {
-        let (sin, cos) = angle.sin_cos();
+        let (sin, cos) = crate::trig::sin_cos(angle);
         Transform { cos, sin, pos }
     }
 

@@ -379,7 +379,13 @@ pub fn mat_mul_axis(a: &Mat3, k: usize, e: &Mat3) -> Mat3 {
 /// The rotation by `angle` about the unit vector `a`: `I + sin θ K + (1 − cos θ) K²`.
 #[inline]
 pub fn axis_angle(a: &Vec3, angle: f64) -> Mat3 {
-    let (s, c) = angle.sin_cos();
+    let (s, c) = crate::trig::sin_cos(angle);
+    axis_angle_sin_cos(a, s, c)
+}
+
+/// [`axis_angle`] given the angle's sine `s` and cosine `c`.
+#[inline]
+pub fn axis_angle_sin_cos(a: &Vec3, s: f64, c: f64) -> Mat3 {
     let t = 1.0 - c;
     Mat3::new(
         t * a.x * a.x + c,

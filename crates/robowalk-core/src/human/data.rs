@@ -22,6 +22,11 @@ pub struct Data {
     pub ic: Vec<Inertia>,
     /// Generalized forces in coordinate order.
     pub tau: Vec<f64>,
+    /// Scratch of the forward sweep: each joint's angle (zero for a slider), and its
+    /// sine and cosine, computed together ([`crate::trig::sin_cos_slice`]).
+    angle: Vec<f64>,
+    sin: Vec<f64>,
+    cos: Vec<f64>,
 }
 
 impl Data {
@@ -36,6 +41,9 @@ impl Data {
             f: vec![Force::ZERO; n],
             ic: vec![Inertia::ZERO; n],
             tau: vec![0.0; model.dof()],
+            angle: vec![0.0; crate::trig::padded(n)],
+            sin: vec![0.0; crate::trig::padded(n)],
+            cos: vec![0.0; crate::trig::padded(n)],
         }
     }
 }
@@ -70,7 +78,7 @@ pub fn joint_transform(kind: JointKind, q: f64) -> Transform {
 pub(crate) fn joint_step(
     kind: JointKind,
     tree: &Transform,
-    q: f64,
+    (q, sin_q, cos_q): (f64, f64, f64),
     qd: f64,
     qdd: f64,
     v_p: Motion,
@@ -78,7 +86,7 @@ pub(crate) fn joint_step(
 ) -> (Transform, Motion, Motion) {
     match kind {
         JointKind::Revolute => {
-            let (s, c) = q.sin_cos();
+            let (s, c) = (sin_q, cos_q);
             let xup = Transform {
                 cos: tree.cos * c - tree.sin * s,
                 sin: tree.sin * c + tree.cos * s,
@@ -160,6 +168,14 @@ pub(crate) fn sweep_with(
     let [q, qd, qdd] = state;
     // Slices cut to the body count let the compiler drop most bounds checks.
     let n = model.joints.len();
+    for (angle, joint) in data.angle.iter_mut().zip(&model.joints) {
+        *angle = match joint.kind {
+            JointKind::Revolute => q[joint.coordinate],
+            JointKind::SliderX | JointKind::SliderY => 0.0,
+        };
+    }
+    crate::trig::sin_cos_slice(&data.angle, &mut data.sin, &mut data.cos);
+    let (sines, cosines) = (&data.sin[..n], &data.cos[..n]);
     let (xups, poses) = (&mut data.xup[..n], &mut data.pose[..n]);
     let (vs, accs, fs) = (&mut data.v[..n], &mut data.a[..n], &mut data.f[..n]);
     for (i, joint) in model.joints.iter().enumerate() {
@@ -168,7 +184,8 @@ pub(crate) fn sweep_with(
             None => (Motion::ZERO, a_ground, Transform::IDENTITY),
             Some(p) => (vs[p], accs[p], poses[p]),
         };
-        let (xup, v, a) = joint_step(joint.kind, &joint.tree, q[c], qd[c], qdd[c], v_parent, a_parent);
+        let trig = (q[c], sines[i], cosines[i]);
+        let (xup, v, a) = joint_step(joint.kind, &joint.tree, trig, qd[c], qdd[c], v_parent, a_parent);
         let pose = pose_parent.then(&xup);
         if let Some(f) = per_body(i, &pose, v, a) {
             fs[i] = f;

@@ -58,10 +58,22 @@ pub fn rnea(
     rnea_in_field(model, data, [q, qd, qdd], Motion::new(0.0, -g.x, -g.y), fext);
 }
 
-/// RNEA with the ground accelerating at `a_ground` instead of `−g` (`Motion::ZERO`: no
-/// gravity; with `q̇ = q̈ = 0` the result is then `−Σ Jᵀ f_ext` alone, the part linear
-/// in the loads).
-pub fn rnea_in_field(
+crate::dispatch::with_avx2! {
+    /// RNEA with the ground accelerating at `a_ground` instead of `−g` (`Motion::ZERO`:
+    /// no gravity; with `q̇ = q̈ = 0` the result is then `−Σ Jᵀ f_ext` alone, the part
+    /// linear in the loads).
+    pub fn rnea_in_field(
+        model: &HumanModel,
+        data: &mut Data,
+        state: [&[f64]; 3],
+        a_ground: Motion,
+        fext: Option<&ExternalForces>,
+    ) = rnea_body;
+}
+
+/// [`rnea_in_field`]'s body, compiled into each of its versions.
+#[inline(always)]
+fn rnea_body(
     model: &HumanModel,
     data: &mut Data,
     state: [&[f64]; 3],

@@ -3,7 +3,7 @@
 
 use super::model::{AxisKind, Shape, SimbodyHdot, TreeModel};
 use crate::spatial3::{
-    axis_angle, axis_rotation, cross, mat_mul, mat_mul_axis, mul, Force, Inertia, Motion, Pose, Vec3,
+    axis_angle_sin_cos, axis_rotation, cross, mat_mul, mat_mul_axis, mul, Force, Inertia, Motion, Pose, Vec3,
 };
 
 /// Per-node buffers, allocated once per model and per thread.
@@ -34,6 +34,14 @@ pub struct TreeData {
     pub accels: Vec<f64>,
     /// `dof` zeros (zero speeds and accelerations for the CRBA's sweep, no allocation).
     pub zeros: Vec<f64>,
+    /// Scratch of the sweep, per node: `d = f(q)` and `f″(q)`, the rotation angle
+    /// (zero for a translation), and its sine and cosine, computed together
+    /// ([`crate::trig::sin_cos_slice`]).
+    value: Vec<f64>,
+    curvature: Vec<f64>,
+    angle: Vec<f64>,
+    sin: Vec<f64>,
+    cos: Vec<f64>,
 }
 
 impl TreeData {
@@ -53,6 +61,11 @@ impl TreeData {
             rates: vec![0.0; model.dof()],
             accels: vec![0.0; model.dof()],
             zeros: vec![0.0; model.dof()],
+            value: vec![0.0; n],
+            curvature: vec![0.0; n],
+            angle: vec![0.0; crate::trig::padded(n)],
+            sin: vec![0.0; crate::trig::padded(n)],
+            cos: vec![0.0; crate::trig::padded(n)],
         }
     }
 }
@@ -85,6 +98,7 @@ pub fn forward_sweep(
 
 /// The forward sweep; `poses`: also each node's pose in ground (RNEA without loads and
 /// without Simbody's CustomJoint term does not need them).
+#[inline(always)]
 pub fn sweep(
     model: &TreeModel,
     data: &mut TreeData,
@@ -110,6 +124,7 @@ pub fn sweep(
 }
 
 /// The sweep on the chain's own coordinate rates.
+#[inline(always)]
 fn sweep_rates(
     model: &TreeModel,
     data: &mut TreeData,
@@ -119,13 +134,14 @@ fn sweep_rates(
 ) {
     let [q, qd, qdd] = state;
     let a0 = Motion::new(Vec3::zeros(), base_acceleration);
+    node_values(model, data, q);
     for (i, node) in model.nodes.iter().enumerate() {
         let c = node.coordinate;
-        let (d, d1, d2) = node.function.eval_inline(q[c]);
+        let (d, d1, d2) = (data.value[i], data.slope[i], data.curvature[i]);
         let (qd_c, qdd_c) = (qd[c], qdd[c]);
         let rate = d1 * qd_c;
         let accel = d1 * qdd_c + d2 * qd_c * qd_c;
-        let xup = node_pose(node, d);
+        let xup = node_pose(node, d, (data.sin[i], data.cos[i]));
         let (vp, ap) = match node.parent {
             None => (Motion::ZERO, a0),
             Some(p) => (data.v[p], data.a[p]),
@@ -149,13 +165,36 @@ fn sweep_rates(
         data.xup[i] = xup;
         data.v[i] = v;
         data.a[i] = a;
-        data.slope[i] = d1;
         data.rate[i] = rate;
         if let Some(h) = &model.simbody_hdot[i] {
             let delta = simbody_hdot_term(model, data, h);
             data.a[i].w += data.pose[i].r.transpose() * delta;
         }
     }
+}
+
+/// Each node's `(f(q), f′(q), f″(q))` into `value`, `slope`, `curvature`, and the sine
+/// and cosine of each rotation's angle (`±d` about a coordinate axis, else `d`), all
+/// rotations at once.
+#[inline(always)]
+fn node_values(model: &TreeModel, data: &mut TreeData, q: &[f64]) {
+    let n = model.nodes.len();
+    let (values, slopes, curvatures) = (
+        &mut data.value[..n],
+        &mut data.slope[..n],
+        &mut data.curvature[..n],
+    );
+    for (i, node) in model.nodes.iter().enumerate() {
+        let (d, d1, d2) = node.function.eval_inline(q[node.coordinate]);
+        (values[i], slopes[i], curvatures[i]) = (d, d1, d2);
+        data.angle[i] = match (node.kind, node.aligned) {
+            // Rot(±e_k, d) = Rot(e_k, ±d).
+            (AxisKind::Rotation, Some(k)) => node.axis[k] * d,
+            (AxisKind::Rotation, None) => d,
+            (AxisKind::Translation, _) => 0.0,
+        };
+    }
+    crate::trig::sin_cos_slice(&data.angle, &mut data.sin, &mut data.cos);
 }
 
 /// `parent ∘ xup` for an `xup` of the given shape, without the products by its zero
@@ -176,17 +215,14 @@ fn compose_shaped(parent: &Pose, xup: &Pose, shape: Shape) -> Pose {
 /// so only `R_tree E` or `R_tree (a d)` is computed (the same values as the full
 /// composition).
 #[inline(always)]
-fn node_pose(node: &super::model::Node, d: f64) -> Pose {
+fn node_pose(node: &super::model::Node, d: f64, (s, c): (f64, f64)) -> Pose {
     let tree = &node.tree;
     match node.kind {
         AxisKind::Rotation => {
+            // `s`, `c`: of the rotation's angle, see [`node_values`].
             let e = match node.aligned {
-                // Rot(±e_k, d) = Rot(e_k, ±d).
-                Some(k) => {
-                    let (s, c) = (node.axis[k] * d).sin_cos();
-                    axis_rotation(k, s, c)
-                }
-                None => axis_angle(&node.axis, d),
+                Some(k) => axis_rotation(k, s, c),
+                None => axis_angle_sin_cos(&node.axis, s, c),
             };
             match (node.tree_is_identity, node.aligned) {
                 (true, _) => Pose::new(e, Vec3::zeros()),

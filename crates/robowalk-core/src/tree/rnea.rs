@@ -38,9 +38,21 @@ pub fn rnea(
     rnea_in_field(model, data, [q, qd, qdd], -model.gravity, fext);
 }
 
-/// [`rnea`] with the ground accelerating at `a_ground` instead of `−g` (zero: no
-/// gravity; with `q̇ = q̈ = 0` the result is then the part linear in the loads).
-pub fn rnea_in_field(
+crate::dispatch::with_avx2! {
+    /// [`rnea`] with the ground accelerating at `a_ground` instead of `−g` (zero: no
+    /// gravity; with `q̇ = q̈ = 0` the result is then the part linear in the loads).
+    pub fn rnea_in_field(
+        model: &TreeModel,
+        data: &mut TreeData,
+        state: [&[f64]; 3],
+        a_ground: crate::spatial3::Vec3,
+        fext: Option<&BodyForces>,
+    ) = rnea_body;
+}
+
+/// [`rnea_in_field`]'s body, compiled into each of its versions.
+#[inline(always)]
+fn rnea_body(
     model: &TreeModel,
     data: &mut TreeData,
     state: [&[f64]; 3],
@@ -74,6 +86,7 @@ pub fn rnea_in_field(
 }
 
 /// The backward pass: projects and accumulates node forces into `tau`.
+#[inline(always)]
 pub fn backward_pass(model: &TreeModel, data: &mut TreeData) {
     data.tau.iter_mut().for_each(|t| *t = 0.0);
     for i in (0..model.nodes.len()).rev() {
