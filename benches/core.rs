@@ -208,6 +208,22 @@ fn tree3d(c: &mut Criterion) {
     g.finish();
 }
 
+/// Runs `call` 100 000 times in 50 blocks and prints the fastest block's time per call.
+fn min_time_per_call(what: &str, mut call: impl FnMut()) {
+    let mut best = f64::INFINITY;
+    for _ in 0..50 {
+        let start = std::time::Instant::now();
+        for _ in 0..2000 {
+            call();
+        }
+        best = best.min(start.elapsed().as_secs_f64() / 2000.0);
+    }
+    eprintln!(
+        "{what}: {:.1} ns per call (fastest of 50 blocks of 2000)",
+        best * 1e9
+    );
+}
+
 /// The `tree3d` benches' state of an `n`-coordinate model: `(q, q̇, q̈)` spread over
 /// [−1, 1).
 fn tree_state(n: usize) -> Vec<f64> {
@@ -608,8 +624,9 @@ fn summary(s: &Setting, since: SystemTime) {
 /// under callgrind are repeatable on a loaded host, wall-clock times are not):
 /// * `j3_batch8`: 1000 × `evaluate_many` of the `cost/j3_batch8` designs;
 /// * `j3_fast`: 1000 × `cost::evaluate` of the intuitive design;
-/// * `rnea`: 100 000 × `rnea` at the `human/rnea` state;
-/// * `rnea3d`: 100 000 × the 3D `rnea` on gait2392 at the `tree3d/rnea` state;
+/// * `rnea`: 100 000 × `rnea` at the `human/rnea` state, printing the fastest of its
+///   50 blocks of 2000 calls per call (a loaded host slows some blocks, rarely all);
+/// * `rnea3d`: the same for the 3D `rnea` on gait2392 at the `tree3d/rnea` state;
 /// * `hmil`: one HMIL run at the paper's size (the strategy's own instructions);
 /// * `bits`: prints an FNV hash of the bits of `cost::evaluate` and `evaluate_many` on
 ///   4000 random designs (both objectives, whole walk and window) and of the three
@@ -635,10 +652,10 @@ fn fixed(s: &Setting, what: &str) {
             let m = &s.model;
             let [q, qd, qdd] = s.state(STATE);
             let mut data = Data::new(m);
-            for _ in 0..100_000 {
+            min_time_per_call("rnea", || {
                 rnea(m, &mut data, black_box(q), black_box(qd), black_box(qdd), None);
                 black_box(data.tau[0]);
-            }
+            });
         }
         "rnea3d" => {
             use robowalk_core::test_models::trees;
@@ -648,10 +665,10 @@ fn fixed(s: &Setting, what: &str) {
             let (q, rest) = state.split_at(m.dof());
             let (qd, qdd) = rest.split_at(m.dof());
             let mut data = TreeData::new(&m);
-            for _ in 0..100_000 {
+            min_time_per_call("rnea3d", || {
                 tree_rnea(&m, &mut data, black_box(q), black_box(qd), black_box(qdd), None);
                 black_box(data.tau[0]);
-            }
+            });
         }
         "hmil" => {
             black_box(s.run(Strategy::Hmil));

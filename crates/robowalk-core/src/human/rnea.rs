@@ -93,12 +93,22 @@ fn rnea_body(
         }
         Some(f)
     });
+    // What body i − 1 receives from body i, kept in registers (the usual case; see the
+    // sweep); other parents accumulate in `data.f`.
     let (xups, fs) = (&data.xup[..n], &mut data.f[..n]);
+    let mut from_next = Force::ZERO;
     for (i, joint) in model.joints.iter().enumerate().rev() {
-        let f = fs[i];
+        let f = fs[i] + from_next;
+        fs[i] = f;
         data.tau[joint.coordinate] = subspace_component(joint.kind, &f);
+        from_next = Force::ZERO;
         if let Some(p) = joint.parent {
-            fs[p] += xups[i].force_to_parent(f);
+            let fp = xups[i].force_to_parent(f);
+            if p + 1 == i {
+                from_next = fp;
+            } else {
+                fs[p] += fp;
+            }
         }
     }
 }

@@ -135,6 +135,10 @@ fn sweep_rates(
     let [q, qd, qdd] = state;
     let a0 = Motion::new(Vec3::zeros(), base_acceleration);
     node_values(model, data, q);
+    // The previous node's motion and pose, kept in registers: in a chain the parent is
+    // usually the node just before, and reading back what was just stored, in pieces of
+    // other widths, would stall on the store.
+    let mut previous = (Motion::ZERO, a0, Pose::IDENTITY);
     for (i, node) in model.nodes.iter().enumerate() {
         let c = node.coordinate;
         let (d, d1, d2) = (data.value[i], data.slope[i], data.curvature[i]);
@@ -142,16 +146,15 @@ fn sweep_rates(
         let rate = d1 * qd_c;
         let accel = d1 * qdd_c + d2 * qd_c * qd_c;
         let xup = node_pose(node, d, (data.sin[i], data.cos[i]));
-        let (vp, ap) = match node.parent {
-            None => (Motion::ZERO, a0),
-            Some(p) => (data.v[p], data.a[p]),
+        let (vp, ap, pose_p) = match node.parent {
+            None => (Motion::ZERO, a0, None),
+            Some(p) if p + 1 == i => (previous.0, previous.1, Some(previous.2)),
+            Some(p) => (data.v[p], data.a[p], Some(data.pose[p])),
         };
-        if poses {
-            data.pose[i] = match node.parent {
-                None => xup,
-                Some(p) => compose_shaped(&data.pose[p], &xup, node.shape),
-            };
-        }
+        let pose = match pose_p {
+            Some(parent) if poses => compose_shaped(&parent, &xup, node.shape),
+            _ => xup,
+        };
         let (vc, ac) = match node.shape {
             Shape::Rotation => (xup.motion_to_child_rotated(&vp), xup.motion_to_child_rotated(&ap)),
             Shape::AxisRotation(k) => (
@@ -161,15 +164,19 @@ fn sweep_rates(
             Shape::Translation => (xup.motion_to_child_shifted(&vp), xup.motion_to_child_shifted(&ap)),
             Shape::General => (xup.motion_to_child(&vp), xup.motion_to_child(&ap)),
         };
-        let (v, a) = add_joint_motion(node.kind, &node.axis, vc, ac, rate, accel);
+        let (v, mut a) = add_joint_motion(node.kind, &node.axis, vc, ac, rate, accel);
         data.xup[i] = xup;
-        data.v[i] = v;
-        data.a[i] = a;
         data.rate[i] = rate;
+        if poses {
+            data.pose[i] = pose;
+        }
         if let Some(h) = &model.simbody_hdot[i] {
             let delta = simbody_hdot_term(model, data, h);
-            data.a[i].w += data.pose[i].r.transpose() * delta;
+            a.w += pose.r.transpose() * delta;
         }
+        data.v[i] = v;
+        data.a[i] = a;
+        previous = (v, a, pose);
     }
 }
 

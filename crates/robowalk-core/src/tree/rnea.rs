@@ -89,23 +89,33 @@ fn rnea_body(
 #[inline(always)]
 pub fn backward_pass(model: &TreeModel, data: &mut TreeData) {
     data.tau.iter_mut().for_each(|t| *t = 0.0);
+    // What node i − 1 receives from node i, kept in registers (a chain's usual case;
+    // see the forward sweep); other parents accumulate in `data.f`.
+    let mut from_next = Force::ZERO;
     for i in (0..model.nodes.len()).rev() {
         let node = &model.nodes[i];
+        let f = data.f[i] + from_next;
+        data.f[i] = f;
         // Sᵀ f for a unit axis: the moment (rotation) or force (translation) along it.
         let along = match node.kind {
-            AxisKind::Rotation => node.axis.dot(&data.f[i].n),
-            AxisKind::Translation => node.axis.dot(&data.f[i].f),
+            AxisKind::Rotation => node.axis.dot(&f.n),
+            AxisKind::Translation => node.axis.dot(&f.f),
         };
         data.tau[node.coordinate] += data.slope[i] * along;
+        from_next = Force::ZERO;
         if let Some(p) = node.parent {
             let x = &data.xup[i];
             let fp = match node.shape {
-                Shape::Rotation => x.force_to_parent_rotated(&data.f[i]),
-                Shape::AxisRotation(k) => x.force_to_parent_about(k, &data.f[i]),
-                Shape::Translation => x.force_to_parent_shifted(&data.f[i]),
-                Shape::General => x.force_to_parent(&data.f[i]),
+                Shape::Rotation => x.force_to_parent_rotated(&f),
+                Shape::AxisRotation(k) => x.force_to_parent_about(k, &f),
+                Shape::Translation => x.force_to_parent_shifted(&f),
+                Shape::General => x.force_to_parent(&f),
             };
-            data.f[p] += fp;
+            if p + 1 == i {
+                from_next = fp;
+            } else {
+                data.f[p] += fp;
+            }
         }
     }
 }
