@@ -170,6 +170,38 @@ mod tests {
         (tau, f)
     }
 
+    /// The baseline build of the RNEA (its body called directly) and the version the CPU
+    /// runs (AVX2 where it has it) give the same bits.
+    #[test]
+    fn every_compiled_version_gives_the_same_bits() {
+        let model = gait_like();
+        let n = model.dof();
+        for seed in 0..50 {
+            let x = |i: usize| (((i * 7919 + seed * 104_729) % 2000) as f64 / 1000.0 - 1.0) * 2.5;
+            let state: Vec<f64> = (0..3 * n).map(x).collect();
+            let (q, rest) = state.split_at(n);
+            let (qd, qdd) = rest.split_at(n);
+            let mut loads = ExternalForces::zeros(model.body_count());
+            loads.add_point_force(n - 1, Vec2::new(x(1), x(2)), Vec2::new(300.0 * x(3), 800.0), x(4));
+            let (mut dispatched, mut baseline) = (Data::new(&model), Data::new(&model));
+            let g = Motion::new(0.0, -model.gravity.x, -model.gravity.y);
+            for fext in [None, Some(&loads)] {
+                rnea_in_field(&model, &mut dispatched, [q, qd, qdd], g, fext);
+                rnea_body(&model, &mut baseline, [q, qd, qdd], g, fext);
+                let bits = |d: &Data| {
+                    let f = d.f.iter().flat_map(|f| [f.n, f.f.x, f.f.y]);
+                    d.tau
+                        .iter()
+                        .copied()
+                        .chain(f)
+                        .map(f64::to_bits)
+                        .collect::<Vec<_>>()
+                };
+                assert_eq!(bits(&dispatched), bits(&baseline), "state {seed}");
+            }
+        }
+    }
+
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(300))]
 

@@ -241,6 +241,38 @@ mod tests {
         }
     }
 
+    /// The baseline build of the RNEA (its body called directly) and the version the CPU
+    /// runs (AVX2 where it has it) give the same bits.
+    #[test]
+    fn every_compiled_version_gives_the_same_bits() {
+        let models = (0..20).map(|seed| random_tree(8, seed));
+        let fixtures = [trees::gait2392(), trees::rajagopal2016()].map(|s| TreeModel::new(&s).unwrap());
+        for (seed, model) in models.chain(fixtures).enumerate() {
+            let n = model.dof();
+            let x = |i: usize| (((i * 7919 + seed * 104_729) % 2000) as f64 / 1000.0 - 1.0) * 1.5;
+            let state: Vec<f64> = (0..3 * n).map(x).collect();
+            let (q, rest) = state.split_at(n);
+            let (qd, qdd) = rest.split_at(n);
+            let mut loads = BodyForces::zeros(model.body_count());
+            loads.per_body[0] = Force::new(Vec3::new(x(1), x(2), x(3)), Vec3::new(x(4), x(5), x(6)) * 300.0);
+            let (mut dispatched, mut baseline) = (TreeData::new(&model), TreeData::new(&model));
+            for fext in [None, Some(&loads)] {
+                rnea_in_field(&model, &mut dispatched, [q, qd, qdd], -model.gravity, fext);
+                rnea_body(&model, &mut baseline, [q, qd, qdd], -model.gravity, fext);
+                let bits = |d: &TreeData| {
+                    let f = d.f.iter().flat_map(|f| f.n.iter().chain(f.f.iter()).copied());
+                    d.tau
+                        .iter()
+                        .copied()
+                        .chain(f)
+                        .map(f64::to_bits)
+                        .collect::<Vec<_>>()
+                };
+                assert_eq!(bits(&dispatched), bits(&baseline), "model {seed}");
+            }
+        }
+    }
+
     #[test]
     fn specialised_rnea_agrees_with_the_general_formulas_to_1e_12() {
         for seed in 0..40 {
