@@ -63,8 +63,8 @@ pub struct LaneGeometry<T> {
     pub m1: f64,
     /// See `m1`.
     pub m2: f64,
-    /// `(r/2) m₂`, as `(0.5 r) m₂` (per design, hoisted out of the sample loop).
-    pub half_r_m2: T,
+    /// `r/2` (m; per design, hoisted out of the sample loop).
+    pub half_r: T,
 }
 
 impl<T: Real> LaneGeometry<T> {
@@ -79,7 +79,7 @@ impl<T: Real> LaneGeometry<T> {
             i2,
             m1,
             m2,
-            half_r_m2: T::splat(0.5) * r * T::splat(m2),
+            half_r: T::splat(0.5) * r,
         }
     }
 }
@@ -129,6 +129,12 @@ fn com_accelerations<T: Real>(
 /// Solves one leg's seven equations per lane, the one kernel of the scalar and the
 /// batched cost: `seat = None` is [`Control::Free`], `Some((S_y, d))` is
 /// [`Control::SeatVertical`] with `d = E − O`; `o_acc`, `e_acc` are Ö and Ë.
+///
+/// Without divisions by lane values: the free leg's 2×2 system has determinant
+/// `u₁ × u₂ = L r sin θ₂ = −hP` (docs/model.md §6), whose inverse the kinematics
+/// already has, so `A = (c₁ u₂ − c₂ u₁)/(u₁ × u₂) = rk c₁ e₂ + lk c₂ e₁`
+/// ([`LaneKinematics::rk`]); the stance leg's `A_x` multiplies by the sample's `1/d_y`.
+/// The lower link enters only as `m₂ (a_G2 − g)`, scaled once.
 #[inline(always)]
 pub fn lane_forces<T: Real>(
     g: &LaneGeometry<T>,
@@ -143,24 +149,17 @@ pub fn lane_forces<T: Real>(
     let g1_rel = k.e1.scale(g.g1.x) + k.e1.perp().scale(g.g1.y);
     let gravity = V2::splat(gravity);
     let upper = a_g1 - gravity;
-    let lower = a_g2 - gravity;
+    // m₂ (a_G2 − g).
+    let lower = (a_g2 - gravity).scale(s(g.m2));
     let c1 = g.i1 * k.a1 + s(g.m1) * g1_rel.cross(upper);
-    let c2 = g.i2 * k.a12 - g.half_r_m2 * k.e2.cross(lower);
+    let c2 = g.i2 * k.a12 - g.half_r * k.e2.cross(lower);
     let u1 = k.e1.scale(g.l);
     let (a, tm) = match seat {
-        None => {
-            let u2 = k.e2.scale(g.r);
-            let inv_det = s(1.0) / u1.cross(u2);
-            let a = V2 {
-                x: (c1 * u2.x - u1.x * c2) * inv_det,
-                y: (u2.y * c1 - u1.y * c2) * inv_det,
-            };
-            (a, s(0.0))
-        }
+        None => (k.e2.scale(k.rk * c1) + k.e1.scale(k.lk * c2), s(0.0)),
         Some((target, d)) => {
             let ay = target + s(g.m1) * upper.y;
             let a = V2 {
-                x: (s(d.x) * ay - (c1 + c2)) / s(d.y),
+                x: (s(d.x) * ay - (c1 + c2)) * s(1.0 / d.y),
                 y: ay,
             };
             (a, c1 - u1.cross(a))
@@ -169,7 +168,7 @@ pub fn lane_forces<T: Real>(
     LaneForces {
         tm,
         a,
-        b: a + lower.scale(s(g.m2)),
+        b: a + lower,
         seat: a - upper.scale(s(g.m1)),
     }
 }

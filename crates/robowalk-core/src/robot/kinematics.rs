@@ -35,6 +35,12 @@ pub struct LegKinematics {
     pub a1: f64,
     /// See `a1`.
     pub a12: f64,
+    /// `−r/(hP)` and `L/(hP)` (1/m), with `1/(hP) = −1/(L r sin θ₂)` the inverse of
+    /// the leg's Jacobian determinant up to sign: `θ̇₁ = rk (w·e₂)`,
+    /// `θ̇₁₂ = lk (w·e₁)`; the dynamics solves its 2×2 system with them.
+    pub rk: f64,
+    /// See `rk`.
+    pub lk: f64,
 }
 
 impl LegKinematics {
@@ -135,6 +141,10 @@ pub struct LaneKinematics<T> {
     pub a1: T,
     /// See `a1`.
     pub a12: T,
+    /// `−r/(hP)`, `L/(hP)` (1/m).
+    pub rk: T,
+    /// See `rk`.
+    pub lk: T,
 }
 
 impl From<LaneKinematics<f64>> for LegKinematics {
@@ -149,6 +159,8 @@ impl From<LaneKinematics<f64>> for LegKinematics {
             w12: k.w12,
             a1: k.a1,
             a12: k.a12,
+            rk: k.rk,
+            lk: k.lk,
         }
     }
 }
@@ -165,6 +177,8 @@ impl From<&LegKinematics> for LaneKinematics<f64> {
             w12: k.w12,
             a1: k.a1,
             a12: k.a12,
+            rk: k.rk,
+            lk: k.lk,
         }
     }
 }
@@ -234,7 +248,8 @@ impl<T: Real> LaneLengths<T> {
 /// sample; the design's reciprocals come with `len`):
 /// `e₁ × d = −hP/L` and `e₁ · d = aP/L`, so `sin θ₂ = −hP/(L r)`,
 /// `cos θ₂ = (aP − L²)/(L r)`, and with `k = 1/(hP)`:
-/// `θ̇₁ = −r k (w·e₂)`, `θ̇₁₂ = L k (w·e₁)` (likewise for the accelerations).
+/// `θ̇₁ = −r k (w·e₂)`, `θ̇₁₂ = L k (w·e₁)` (likewise for the accelerations); `−r k`
+/// and `L k` are kept for the dynamics.
 #[inline(always)]
 pub fn lane_kinematics<T: Real>(len: &LaneLengths<T>, chord: &Chord) -> LaneKinematics<T> {
     let s = T::splat;
@@ -262,6 +277,8 @@ pub fn lane_kinematics<T: Real>(len: &LaneLengths<T>, chord: &Chord) -> LaneKine
         w12,
         a1: rk * z.dot(e2),
         a12: lk * z.dot(e1),
+        rk,
+        lk,
     }
 }
 
