@@ -207,6 +207,8 @@ def test_exactly_uniform_sampling_without_resampling_matches_opensim(n):
     np.testing.assert_array_equal(res.time, t)
 
 
+# Cut-offs up to 0.9 x Nyquist are the point here: the near-Nyquist warning is expected.
+@pytest.mark.filterwarnings("ignore:low-pass cut-off .* is close to the Nyquist frequency")
 @settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(
     n=st.integers(6, 90),
