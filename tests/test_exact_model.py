@@ -45,6 +45,17 @@ def test_shapes_follow_numpy_idiom(model):
     assert model.sides.knees == ("knee_angle_l", "knee_angle_r")
 
 
+def test_one_state_gives_the_trials_numbers_whatever_its_form(model):
+    rng = np.random.default_rng(3)
+    q, qd, qdd = rng.uniform(-1.0, 1.0, (3, model.dof))
+    trial = model.inverse_dynamics(q[None], qd[None], qdd[None])[0]
+    strided = np.repeat(q, 2)[::2]  # not contiguous: the checked path
+    for state in [(q, qd, qdd), (q.tolist(), qd, qdd), (strided, qd, qdd)]:
+        np.testing.assert_array_equal(model.inverse_dynamics(*state), trial)
+    with pytest.raises(robowalk.ConfigError, match="23"):
+        model.inverse_dynamics(q[:5], qd[:5], qdd[:5])
+
+
 def test_the_model_pickles_and_gives_the_same_numbers(model):
     again = pickle.loads(pickle.dumps(model))
     q = np.full(model.dof, 0.1)

@@ -18,7 +18,6 @@ import os
 import re
 from collections.abc import Sequence
 from functools import cached_property
-from typing import cast
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -252,7 +251,8 @@ class ExactModel(_StateArrays):
         ready = _ready(self._core, q, qd, qdd, loads)
         if ready is not None:
             try:
-                return self._core.inverse_dynamics(*ready)
+                tau = self._core.inverse_dynamics(*ready)
+                return tau[0] if np.ndim(q) == 1 else tau
             except RobowalkError:
                 pass  # the checked path below raises its usual error
         (qa, qda, qdda), single = self._states(q, qd, qdd)
@@ -496,25 +496,33 @@ def _ready(
     core: _core.Tree, q: object, qd: object, qdd: object, loads: object
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray | None] | None:
     """The states (and loads) when they are already what the core reads: C-contiguous
-    float64 ``(n, dof)`` arrays (and an ``(n, n_bodies, 6)`` one), so that a trial's
-    inverse dynamics skips the conversions (the core checks the values itself)."""
-    if type(q) is not np.ndarray or q.ndim != 2:  # one state, lists: the checked path
+    float64 ``(n, dof)`` arrays (and an ``(n, n_bodies, 6)`` one), or ``(dof,)`` ones
+    without loads (one state, as a one-row trial), so that the inverse dynamics skips
+    the conversions (the core checks the values itself). Plain tests, no generators:
+    this runs on every call."""
+    if type(q) is not np.ndarray or type(qd) is not np.ndarray or type(qdd) is not np.ndarray:
+        return None  # lists and the like: the checked path
+    if q.ndim == 1:
+        if loads is not None or qd.ndim != 1 or qdd.ndim != 1:
+            return None
+        q, qd, qdd = q[None], qd[None], qdd[None]  # views, no copies
+    shape = q.shape
+    if len(shape) != 2 or shape[1] != core.dof or qd.shape != shape or qdd.shape != shape:
         return None
-    arrays = [q, qd, qdd] if loads is None else [q, qd, qdd, loads]
-    if not all(type(a) is np.ndarray for a in arrays):
+    for a in (q, qd, qdd):
+        if a.dtype is not _FLOAT64 or not a.flags.c_contiguous:
+            return None
+    if loads is None:
+        return q, qd, qdd, None
+    if type(loads) is not np.ndarray or loads.shape != (shape[0], core.body_count, 6):
         return None
-    a = cast(list[np.ndarray], arrays)
-    shape = a[0].shape
-    shapes_ok = (
-        len(shape) == 2
-        and shape[1] == core.dof
-        and a[1].shape == shape
-        and a[2].shape == shape
-        and (loads is None or a[3].shape == (shape[0], core.body_count, 6))
-    )
-    if not (shapes_ok and all(x.dtype == np.float64 and x.flags.c_contiguous for x in a)):
+    if loads.dtype is not _FLOAT64 or not loads.flags.c_contiguous:
         return None
-    return a[0], a[1], a[2], (a[3] if loads is not None else None)
+    return q, qd, qdd, loads
+
+
+#: float64's dtype (a singleton, so ``is`` tests it).
+_FLOAT64 = np.dtype(np.float64)
 
 
 def _find_sides(model: ExactModel) -> Sides:
