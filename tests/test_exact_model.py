@@ -11,6 +11,7 @@ import pickle
 import re
 import shutil
 import warnings
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import numpy as np
@@ -54,6 +55,23 @@ def test_one_state_gives_the_trials_numbers_whatever_its_form(model):
         np.testing.assert_array_equal(model.inverse_dynamics(*state), trial)
     with pytest.raises(robowalk.ConfigError, match="23"):
         model.inverse_dynamics(q[:5], qd[:5], qdd[:5])
+
+
+def test_one_state_calls_from_many_threads_give_the_same_numbers(model):
+    # A few states run in the model's own work buffers; a call that finds them taken by
+    # another thread builds its own.
+    rng = np.random.default_rng(4)
+    states = rng.uniform(-1.0, 1.0, (16, 3, model.dof))
+    expected = [model.inverse_dynamics(*s) for s in states]
+
+    def run(k: int) -> bool:
+        return all(
+            np.array_equal(model.inverse_dynamics(*states[(k + i) % 16]), expected[(k + i) % 16])
+            for i in range(200)
+        )
+
+    with ThreadPoolExecutor(max_workers=4) as pool:
+        assert all(pool.map(run, range(8)))
 
 
 def test_the_model_pickles_and_gives_the_same_numbers(model):

@@ -17,7 +17,14 @@ use crate::convert::{array, dict_struct, expect_shape, flat, run_detached, to_py
 #[pyclass(module = "robowalk._core", frozen)]
 pub struct Tree {
     pub inner: TreeModel,
+    /// Work buffers for calls on a few states (building them costs about an RNEA); a
+    /// call that finds them taken (another thread) builds its own.
+    scratch: std::sync::Mutex<TreeData>,
 }
+
+/// Up to this many states, `inverse_dynamics` runs on the calling thread with
+/// [`Tree::scratch`] instead of the batch's per-chunk buffers.
+const FEW_STATES: usize = 4;
 
 dict_struct! {
     /// A function of one coordinate: `kind` is constant, linear, simmspline, gcvspline
@@ -260,7 +267,8 @@ impl Tree {
     #[new]
     fn new(spec: TreeDict) -> PyResult<Self> {
         let inner = TreeModel::new(&spec.spec()?).map_err(to_py_err)?;
-        Ok(Tree { inner })
+        let scratch = std::sync::Mutex::new(TreeData::new(&inner));
+        Ok(Tree { inner, scratch })
     }
 
     #[getter]
@@ -336,7 +344,20 @@ impl Tree {
                 Some(flat(l, "loads")?)
             }
         };
-        let tau = run_detached(py, || batch::inverse_dynamics_rows(m, [q, qd, qdd], rows))?;
+        let scratch = if n <= FEW_STATES {
+            self.scratch.try_lock().ok()
+        } else {
+            None
+        };
+        let tau = match scratch {
+            Some(mut data) => {
+                let data = &mut *data;
+                run_detached(py, || {
+                    batch::inverse_dynamics_rows_in(m, data, [q, qd, qdd], rows)
+                })?
+            }
+            None => run_detached(py, || batch::inverse_dynamics_rows(m, [q, qd, qdd], rows))?,
+        };
         array(py, tau, &[n, m.dof()])
     }
 

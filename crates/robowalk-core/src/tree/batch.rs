@@ -181,15 +181,56 @@ pub fn inverse_dynamics_rows(
     let mut out = vec![0.0; n * dof];
     let scratch = || BodyForces::zeros(nb);
     for_each_sample_with(model, n, dof, &mut out, scratch, |data, buf, k, row| {
-        let r = k * dof..(k + 1) * dof;
-        let f = loads.map(|rows| {
-            fill_loads(buf, &rows[k * nb * 6..(k + 1) * nb * 6]);
-            &*buf
-        });
-        rnea(model, data, &q[r.clone()], &qd[r.clone()], &qdd[r], f);
-        row.copy_from_slice(&data.tau);
+        inverse_dynamics_row(model, data, buf, [q, qd, qdd], loads, k, row);
     });
     Ok(out)
+}
+
+/// [`inverse_dynamics_rows`] on the calling thread with the caller's work buffers, for
+/// one or a few states: allocating a [`TreeData`] costs about as much as an RNEA.
+/// `data` must be built for `model`.
+pub fn inverse_dynamics_rows_in(
+    model: &TreeModel,
+    data: &mut TreeData,
+    state: [&[f64]; 3],
+    loads: Option<&[f64]>,
+) -> Result<Vec<f64>> {
+    let [q, qd, qdd] = state;
+    let n = check_trial(model, q, qd, qdd, None)?;
+    if let Some(rows) = loads {
+        check_load_rows(model, rows, n)?;
+    }
+    let dof = model.dof();
+    let mut out = vec![0.0; n * dof];
+    let mut buf = BodyForces { per_body: Vec::new() };
+    if loads.is_some() {
+        buf = BodyForces::zeros(model.body_count());
+    }
+    for (k, row) in out.chunks_exact_mut(dof).enumerate() {
+        inverse_dynamics_row(model, data, &mut buf, state, loads, k, row);
+    }
+    Ok(out)
+}
+
+/// Sample `k`'s generalized forces into `row`, its loads (if any) read into `buf`.
+#[inline]
+fn inverse_dynamics_row(
+    model: &TreeModel,
+    data: &mut TreeData,
+    buf: &mut BodyForces,
+    [q, qd, qdd]: [&[f64]; 3],
+    loads: Option<&[f64]>,
+    k: usize,
+    row: &mut [f64],
+) {
+    let (dof, nb) = (model.dof(), model.body_count());
+    let r = k * dof..(k + 1) * dof;
+    let f = loads.map(|rows| {
+        fill_loads(buf, &rows[k * nb * 6..(k + 1) * nb * 6]);
+        &*buf
+    });
+    rnea(model, data, &q[r.clone()], &qd[r.clone()], &qdd[r], f);
+    row.copy_from_slice(&data.tau);
 }
 
 /// Mass matrices of every sample (`n × dof × dof`).
@@ -311,4 +352,36 @@ pub fn contacts(
         out.extend(row?);
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::test_models::trees;
+
+    /// The calling-thread version with the caller's buffers gives the batch's bits, with
+    /// and without loads, and leaves the buffers fit for the next call.
+    #[test]
+    fn inverse_dynamics_in_the_callers_buffers_gives_the_batchs_bits() {
+        let model = TreeModel::new(&trees::gait2392()).expect("valid fixture");
+        let (dof, nb) = (model.dof(), model.body_count());
+        let mut data = TreeData::new(&model);
+        for n in 1..4 {
+            let x = |i: usize| ((i * 7919 + n * 104_729) % 2000) as f64 / 1000.0 - 1.0;
+            let state: Vec<f64> = (0..3 * n * dof).map(x).collect();
+            let (q, rest) = state.split_at(n * dof);
+            let (qd, qdd) = rest.split_at(n * dof);
+            let loads: Vec<f64> = (0..n * nb * 6).map(|i| 50.0 * x(i + 17)).collect();
+            for l in [None, Some(&loads[..])] {
+                let batch = inverse_dynamics_rows(&model, [q, qd, qdd], l).unwrap();
+                let here = inverse_dynamics_rows_in(&model, &mut data, [q, qd, qdd], l).unwrap();
+                assert_eq!(
+                    batch.iter().map(|v| v.to_bits()).collect::<Vec<_>>(),
+                    here.iter().map(|v| v.to_bits()).collect::<Vec<_>>()
+                );
+            }
+        }
+        let bad = vec![f64::NAN; dof];
+        assert!(inverse_dynamics_rows_in(&model, &mut data, [&bad, &bad, &bad], None).is_err());
+    }
 }
