@@ -172,18 +172,23 @@ pub fn inverse_dynamics_rows(
     state: [&[f64]; 3],
     loads: Option<&[f64]>,
 ) -> Result<Vec<f64>> {
-    let [q, qd, qdd] = state;
-    let n = check_trial(model, q, qd, qdd, None)?;
-    if let Some(rows) = loads {
-        check_load_rows(model, rows, n)?;
-    }
+    let n = check_rows(model, state, loads)?;
     let (dof, nb) = (model.dof(), model.body_count());
     let mut out = vec![0.0; n * dof];
     let scratch = || BodyForces::zeros(nb);
     for_each_sample_with(model, n, dof, &mut out, scratch, |data, buf, k, row| {
-        inverse_dynamics_row(model, data, buf, [q, qd, qdd], loads, k, row);
+        inverse_dynamics_row(model, data, buf, state, loads, k, row);
     });
     Ok(out)
+}
+
+/// The number of samples of a trial with load rows, both checked.
+fn check_rows(model: &TreeModel, [q, qd, qdd]: [&[f64]; 3], loads: Option<&[f64]>) -> Result<usize> {
+    let n = check_trial(model, q, qd, qdd, None)?;
+    if let Some(rows) = loads {
+        check_load_rows(model, rows, n)?;
+    }
+    Ok(n)
 }
 
 /// [`inverse_dynamics_rows`] on the calling thread with the caller's work buffers, for
@@ -195,11 +200,7 @@ pub fn inverse_dynamics_rows_in(
     state: [&[f64]; 3],
     loads: Option<&[f64]>,
 ) -> Result<Vec<f64>> {
-    let [q, qd, qdd] = state;
-    let n = check_trial(model, q, qd, qdd, None)?;
-    if let Some(rows) = loads {
-        check_load_rows(model, rows, n)?;
-    }
+    let n = check_rows(model, state, loads)?;
     let dof = model.dof();
     let mut out = vec![0.0; n * dof];
     let mut buf = BodyForces { per_body: Vec::new() };
