@@ -38,51 +38,17 @@ pub fn evaluate_many(
     }
 }
 
-/// Up to [`LANES`] designs without attachment offsets, with the best kernel the CPU runs.
-fn evaluate_lanes(
-    pre: &Precompute,
-    window: &[SampleContext],
-    designs: &[Design],
-    spec: &CostSpec,
-    out: &mut [Evaluation],
-) {
-    /// [`kernel`] compiled for each target feature in turn, run on the first the CPU has.
-    #[cfg(target_arch = "x86_64")]
-    macro_rules! dispatch {
-        ($($feature:tt),+) => {$(
-            if std::arch::is_x86_feature_detected!($feature) {
-                #[target_feature(enable = $feature)]
-                unsafe fn with_feature(
-                    pre: &Precompute,
-                    window: &[SampleContext],
-                    designs: &[Design],
-                    spec: &CostSpec,
-                    out: &mut [Evaluation],
-                ) {
-                    kernel(pre, window, designs, spec, out)
-                }
-                // SAFETY: the CPU supports the feature (checked just above).
-                return unsafe { with_feature(pre, window, designs, spec, out) };
-            }
-        )+};
-    }
-    #[cfg(target_arch = "x86_64")]
-    dispatch!("avx512f", "avx2");
-    portable(pre, window, designs, spec, out)
-}
-
-/// [`kernel`] for the baseline target. A function of its own, so that the dispatcher's
-/// stack frame does not hold a copy of the kernel's (large in unoptimized builds, where
-/// a test thread's 2 MiB stack holds only two).
-#[inline(never)]
-fn portable(
-    pre: &Precompute,
-    window: &[SampleContext],
-    designs: &[Design],
-    spec: &CostSpec,
-    out: &mut [Evaluation],
-) {
-    kernel(pre, window, designs, spec, out)
+crate::dispatch::multiversion! {
+    targets = ["avx512f", "avx2"];
+    /// Up to [`LANES`] designs without attachment offsets, with the best kernel the CPU
+    /// runs.
+    fn evaluate_lanes(
+        pre: &Precompute,
+        window: &[SampleContext],
+        designs: &[Design],
+        spec: &CostSpec,
+        out: &mut [Evaluation],
+    ) = kernel, baseline portable;
 }
 
 /// The designs' geometry, lane by lane (unused lanes repeat the first design), and

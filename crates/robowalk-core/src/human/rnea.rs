@@ -58,7 +58,8 @@ pub fn rnea(
     rnea_in_field(model, data, [q, qd, qdd], Motion::new(0.0, -g.x, -g.y), fext);
 }
 
-crate::dispatch::with_avx2! {
+crate::dispatch::multiversion! {
+    targets = ["avx2"];
     /// RNEA with the ground accelerating at `a_ground` instead of `−g` (`Motion::ZERO`:
     /// no gravity; with `q̇ = q̈ = 0` the result is then `−Σ Jᵀ f_ext` alone, the part
     /// linear in the loads).
@@ -68,7 +69,7 @@ crate::dispatch::with_avx2! {
         state: [&[f64]; 3],
         a_ground: Motion,
         fext: Option<&ExternalForces>,
-    ) = rnea_body;
+    ) = rnea_body, baseline rnea_baseline;
 }
 
 /// [`rnea_in_field`]'s body, compiled into each of its versions.
@@ -170,7 +171,7 @@ mod tests {
         (tau, f)
     }
 
-    /// The baseline build of the RNEA (its body called directly) and the version the CPU
+    /// The baseline build of the RNEA and the version the CPU
     /// runs (AVX2 where it has it) give the same bits.
     #[test]
     fn every_compiled_version_gives_the_same_bits() {
@@ -187,7 +188,7 @@ mod tests {
             let g = Motion::new(0.0, -model.gravity.x, -model.gravity.y);
             for fext in [None, Some(&loads)] {
                 rnea_in_field(&model, &mut dispatched, [q, qd, qdd], g, fext);
-                rnea_body(&model, &mut baseline, [q, qd, qdd], g, fext);
+                rnea_baseline(&model, &mut baseline, [q, qd, qdd], g, fext);
                 let bits = |d: &Data| {
                     let f = d.f.iter().flat_map(|f| [f.n, f.f.x, f.f.y]);
                     d.tau

@@ -72,9 +72,12 @@ fn fill_loads(loads: &mut BodyForces, sample: &[f64]) {
 /// Runs `per_sample(data, scratch, k, row)` on every sample, over chunks of [`CHUNK`]
 /// rows of `out`, with one [`TreeData`] and one `scratch()` per chunk. On the calling
 /// thread when rayon has one thread or the trial is one chunk (a short trial then
-/// pays no hand-over to the pool, about as much as its RNEA on a loaded host).
+/// pays no hand-over to the pool, about as much as its RNEA on a loaded host), and
+/// always when the caller lends its own work buffers `data` (building a [`TreeData`]
+/// costs about an RNEA).
 fn for_each_sample_with<S, I, F>(
     model: &TreeModel,
+    data: Option<&mut TreeData>,
     n: usize,
     width: usize,
     out: &mut [f64],
@@ -84,23 +87,26 @@ fn for_each_sample_with<S, I, F>(
     I: Fn() -> S + Sync,
     F: Fn(&mut TreeData, &mut S, usize, &mut [f64]) + Sync,
 {
-    let run_chunk = |chunk: usize, rows: &mut [f64]| {
-        let (mut data, mut s) = (TreeData::new(model), scratch());
+    let run_chunk = |data: &mut TreeData, chunk: usize, rows: &mut [f64]| {
+        let mut s = scratch();
         for (i, row) in rows.chunks_exact_mut(width).enumerate() {
             let k = chunk * CHUNK + i;
             if k < n {
-                per_sample(&mut data, &mut s, k, row);
+                per_sample(data, &mut s, k, row);
             }
         }
     };
-    if n <= CHUNK || rayon::current_num_threads() == 1 {
-        // The whole trial as chunk 0 (sample k at row k): the same per-sample results.
-        run_chunk(0, out);
-        return;
+    // The whole trial as chunk 0 (sample k at row k): the same per-sample results.
+    match data {
+        Some(data) => run_chunk(data, 0, out),
+        None if n <= CHUNK || rayon::current_num_threads() == 1 => {
+            run_chunk(&mut TreeData::new(model), 0, out)
+        }
+        None => out
+            .par_chunks_mut(width * CHUNK)
+            .enumerate()
+            .for_each(|(chunk, rows)| run_chunk(&mut TreeData::new(model), chunk, rows)),
     }
-    out.par_chunks_mut(width * CHUNK)
-        .enumerate()
-        .for_each(|(chunk, rows)| run_chunk(chunk, rows));
 }
 
 fn for_each_sample<F>(model: &TreeModel, n: usize, width: usize, out: &mut [f64], per_sample: F)
@@ -109,6 +115,7 @@ where
 {
     for_each_sample_with(
         model,
+        None,
         n,
         width,
         out,
@@ -172,66 +179,46 @@ pub fn inverse_dynamics_rows(
     state: [&[f64]; 3],
     loads: Option<&[f64]>,
 ) -> Result<Vec<f64>> {
-    let n = check_rows(model, state, loads)?;
-    let (dof, nb) = (model.dof(), model.body_count());
-    let mut out = vec![0.0; n * dof];
-    let scratch = || BodyForces::zeros(nb);
-    for_each_sample_with(model, n, dof, &mut out, scratch, |data, buf, k, row| {
-        inverse_dynamics_row(model, data, buf, state, loads, k, row);
-    });
-    Ok(out)
+    rows_with(model, None, state, loads)
 }
 
-/// The number of samples of a trial with load rows, both checked.
-fn check_rows(model: &TreeModel, [q, qd, qdd]: [&[f64]; 3], loads: Option<&[f64]>) -> Result<usize> {
-    let n = check_trial(model, q, qd, qdd, None)?;
-    if let Some(rows) = loads {
-        check_load_rows(model, rows, n)?;
-    }
-    Ok(n)
-}
-
-/// [`inverse_dynamics_rows`] on the calling thread with the caller's work buffers, for
-/// one or a few states: allocating a [`TreeData`] costs about as much as an RNEA.
-/// `data` must be built for `model`.
+/// [`inverse_dynamics_rows`] on the calling thread with the caller's work buffers
+/// (built for `model`), for one or a few states: building a [`TreeData`] costs about
+/// as much as an RNEA.
 pub fn inverse_dynamics_rows_in(
     model: &TreeModel,
     data: &mut TreeData,
     state: [&[f64]; 3],
     loads: Option<&[f64]>,
 ) -> Result<Vec<f64>> {
-    let n = check_rows(model, state, loads)?;
-    let dof = model.dof();
-    let mut out = vec![0.0; n * dof];
-    let mut buf = BodyForces { per_body: Vec::new() };
-    if loads.is_some() {
-        buf = BodyForces::zeros(model.body_count());
-    }
-    for (k, row) in out.chunks_exact_mut(dof).enumerate() {
-        inverse_dynamics_row(model, data, &mut buf, state, loads, k, row);
-    }
-    Ok(out)
+    rows_with(model, Some(data), state, loads)
 }
 
-/// Sample `k`'s generalized forces into `row`, its loads (if any) read into `buf`.
-#[inline]
-fn inverse_dynamics_row(
+/// [`inverse_dynamics_rows`] in `data` if given, else in the batch's buffers.
+fn rows_with(
     model: &TreeModel,
-    data: &mut TreeData,
-    buf: &mut BodyForces,
+    data: Option<&mut TreeData>,
     [q, qd, qdd]: [&[f64]; 3],
     loads: Option<&[f64]>,
-    k: usize,
-    row: &mut [f64],
-) {
+) -> Result<Vec<f64>> {
+    let n = check_trial(model, q, qd, qdd, None)?;
+    if let Some(rows) = loads {
+        check_load_rows(model, rows, n)?;
+    }
     let (dof, nb) = (model.dof(), model.body_count());
-    let r = k * dof..(k + 1) * dof;
-    let f = loads.map(|rows| {
-        fill_loads(buf, &rows[k * nb * 6..(k + 1) * nb * 6]);
-        &*buf
+    let mut out = vec![0.0; n * dof];
+    // One load buffer per chunk, only when there are loads.
+    let scratch = || BodyForces::zeros(if loads.is_some() { nb } else { 0 });
+    for_each_sample_with(model, data, n, dof, &mut out, scratch, |data, buf, k, row| {
+        let r = k * dof..(k + 1) * dof;
+        let f = loads.map(|rows| {
+            fill_loads(buf, &rows[k * nb * 6..(k + 1) * nb * 6]);
+            &*buf
+        });
+        rnea(model, data, &q[r.clone()], &qd[r.clone()], &qdd[r], f);
+        row.copy_from_slice(&data.tau);
     });
-    rnea(model, data, &q[r.clone()], &qd[r.clone()], &qdd[r], f);
-    row.copy_from_slice(&data.tau);
+    Ok(out)
 }
 
 /// Mass matrices of every sample (`n × dof × dof`).

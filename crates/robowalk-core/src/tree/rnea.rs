@@ -38,7 +38,8 @@ pub fn rnea(
     rnea_in_field(model, data, [q, qd, qdd], -model.gravity, fext);
 }
 
-crate::dispatch::with_avx2! {
+crate::dispatch::multiversion! {
+    targets = ["avx2"];
     /// [`rnea`] with the ground accelerating at `a_ground` instead of `−g` (zero: no
     /// gravity; with `q̇ = q̈ = 0` the result is then the part linear in the loads).
     pub fn rnea_in_field(
@@ -47,7 +48,7 @@ crate::dispatch::with_avx2! {
         state: [&[f64]; 3],
         a_ground: crate::spatial3::Vec3,
         fext: Option<&BodyForces>,
-    ) = rnea_body;
+    ) = rnea_body, baseline rnea_baseline;
 }
 
 /// [`rnea_in_field`]'s body, compiled into each of its versions.
@@ -241,7 +242,7 @@ mod tests {
         }
     }
 
-    /// The baseline build of the RNEA (its body called directly) and the version the CPU
+    /// The baseline build of the RNEA and the version the CPU
     /// runs (AVX2 where it has it) give the same bits.
     #[test]
     fn every_compiled_version_gives_the_same_bits() {
@@ -258,7 +259,7 @@ mod tests {
             let (mut dispatched, mut baseline) = (TreeData::new(&model), TreeData::new(&model));
             for fext in [None, Some(&loads)] {
                 rnea_in_field(&model, &mut dispatched, [q, qd, qdd], -model.gravity, fext);
-                rnea_body(&model, &mut baseline, [q, qd, qdd], -model.gravity, fext);
+                rnea_baseline(&model, &mut baseline, [q, qd, qdd], -model.gravity, fext);
                 let bits = |d: &TreeData| {
                     let f = d.f.iter().flat_map(|f| f.n.iter().chain(f.f.iter()).copied());
                     d.tau
