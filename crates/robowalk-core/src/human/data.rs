@@ -22,8 +22,9 @@ pub struct Data {
     pub ic: Vec<Inertia>,
     /// Generalized forces in coordinate order.
     pub tau: Vec<f64>,
-    /// Scratch of the forward sweep: each joint's angle (zero for a slider), and its
-    /// sine and cosine, computed together ([`crate::trig::sin_cos_slice`]).
+    /// Scratch of the forward sweep: the revolute joints' angles in joint order (padded
+    /// with zeros to whole vector steps), and their sines and cosines, computed together
+    /// ([`crate::trig::sin_cos_slice`]).
     angle: Vec<f64>,
     sin: Vec<f64>,
     cos: Vec<f64>,
@@ -168,14 +169,23 @@ pub(crate) fn sweep_with(
     let [q, qd, qdd] = state;
     // Slices cut to the body count let the compiler drop most bounds checks.
     let n = model.joints.len();
-    for (angle, joint) in data.angle.iter_mut().zip(&model.joints) {
-        *angle = match joint.kind {
-            JointKind::Revolute => q[joint.coordinate],
-            JointKind::SliderX | JointKind::SliderY => 0.0,
-        };
+    // The revolute joints' angles, in joint order (the sliders need no sines).
+    let mut revolute = 0;
+    for joint in &model.joints {
+        if joint.kind == JointKind::Revolute {
+            data.angle[revolute] = q[joint.coordinate];
+            revolute += 1;
+        }
     }
-    crate::trig::sin_cos_slice(&data.angle, &mut data.sin, &mut data.cos);
-    let (sines, cosines) = (&data.sin[..n], &data.cos[..n]);
+    let padded = crate::trig::padded(revolute);
+    data.angle[revolute..padded].iter_mut().for_each(|a| *a = 0.0);
+    crate::trig::sin_cos_slice(
+        &data.angle[..padded],
+        &mut data.sin[..padded],
+        &mut data.cos[..padded],
+    );
+    let (sines, cosines) = (&data.sin[..revolute], &data.cos[..revolute]);
+    let mut next_revolute = 0;
     let (xups, poses) = (&mut data.xup[..n], &mut data.pose[..n]);
     let (vs, accs, fs) = (&mut data.v[..n], &mut data.a[..n], &mut data.f[..n]);
     for (i, joint) in model.joints.iter().enumerate() {
@@ -184,7 +194,12 @@ pub(crate) fn sweep_with(
             None => (Motion::ZERO, a_ground, Transform::IDENTITY),
             Some(p) => (vs[p], accs[p], poses[p]),
         };
-        let trig = (q[c], sines[i], cosines[i]);
+        let trig = if joint.kind == JointKind::Revolute {
+            next_revolute += 1;
+            (q[c], sines[next_revolute - 1], cosines[next_revolute - 1])
+        } else {
+            (q[c], 0.0, 1.0)
+        };
         let (xup, v, a) = joint_step(joint.kind, &joint.tree, trig, qd[c], qdd[c], v_parent, a_parent);
         let pose = pose_parent.then(&xup);
         if let Some(f) = per_body(i, &pose, v, a) {
