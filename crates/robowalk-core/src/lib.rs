@@ -53,6 +53,7 @@ pub mod polish;
 pub mod population;
 pub mod pso;
 pub mod robot;
+mod samples;
 pub mod simd;
 pub mod spatial;
 pub mod spatial3;

@@ -1,9 +1,7 @@
 //! Whole-trial calls: one call evaluates every sample of a gait (row-major arrays,
 //! one row per sample), in parallel over chunks of samples with one [`Data`] per
-//! worker. Results do not depend on the number of threads (each sample is computed
-//! alone, in the same order of operations).
-
-use rayon::prelude::*;
+//! chunk ([`crate::samples`]). Results do not depend on the number of threads (each
+//! sample is computed alone, in the same order of operations).
 
 use super::contact::{solve_single_support, ContactPoint, ContactWrench};
 use super::crba::mass_matrix;
@@ -12,6 +10,7 @@ use super::kinematics::{body_kinematics, center_of_mass, update_kinematics, Poin
 use super::model::HumanModel;
 use super::rnea::{joint_reaction_in_ground, rnea, ExternalForces};
 use crate::error::{Error, Result};
+use crate::samples::{self, Rows};
 use crate::spatial::{Force, Vec2};
 
 /// Samples per parallel task: below this a trial is cheaper on one thread.
@@ -100,23 +99,41 @@ pub fn loads_from_rows(model: &HumanModel, rows: &[f64], n: usize) -> Result<Vec
         .collect())
 }
 
-/// Runs `per_sample(data, k, out_row)` for every sample in parallel, filling `out`
-/// (`n` rows of `width`).
+/// Runs `per_sample(data, k, out_row)` for every sample, filling `out` (`n` rows of
+/// `width`): [`crate::samples::for_each_sample`] with one [`Data`] per chunk, or the
+/// caller's `lent` one.
+fn for_each_sample_in<F>(
+    model: &HumanModel,
+    lent: Option<&mut Data>,
+    n: usize,
+    width: usize,
+    out: &mut [f64],
+    per_sample: F,
+) where
+    F: Fn(&mut Data, usize, &mut [f64]) + Sync,
+{
+    let rows = Rows {
+        n,
+        width,
+        chunk: CHUNK,
+    };
+    let new_data = || Data::new(model);
+    samples::for_each_sample(
+        lent,
+        new_data,
+        rows,
+        out,
+        || (),
+        |data, _, k, row| per_sample(data, k, row),
+    );
+}
+
+/// [`for_each_sample_in`] with buffers of its own.
 fn for_each_sample<F>(model: &HumanModel, n: usize, width: usize, out: &mut [f64], per_sample: F)
 where
     F: Fn(&mut Data, usize, &mut [f64]) + Sync,
 {
-    out.par_chunks_mut(width * CHUNK)
-        .enumerate()
-        .for_each(|(chunk, rows)| {
-            let mut data = Data::new(model);
-            for (i, row) in rows.chunks_exact_mut(width).enumerate() {
-                let k = chunk * CHUNK + i;
-                if k < n {
-                    per_sample(&mut data, k, row);
-                }
-            }
-        });
+    for_each_sample_in(model, None, n, width, out, per_sample);
 }
 
 /// Inverse dynamics of a trial: generalized forces (`n × dof`) and, if asked, every
@@ -127,11 +144,34 @@ pub fn inverse_dynamics(
     loads: Option<&[ExternalForces]>,
     with_reactions: bool,
 ) -> (Vec<f64>, Option<Vec<f64>>) {
+    inverse_dynamics_with(model, None, states, loads, with_reactions)
+}
+
+/// [`inverse_dynamics`] on the calling thread in the caller's work buffers (built for
+/// `model`), for one or a few states: building a [`Data`] costs about as much as an
+/// RNEA. The same numbers, bit for bit.
+pub fn inverse_dynamics_in(
+    model: &HumanModel,
+    data: &mut Data,
+    states: &States<'_>,
+    loads: Option<&[ExternalForces]>,
+    with_reactions: bool,
+) -> (Vec<f64>, Option<Vec<f64>>) {
+    inverse_dynamics_with(model, Some(data), states, loads, with_reactions)
+}
+
+fn inverse_dynamics_with(
+    model: &HumanModel,
+    lent: Option<&mut Data>,
+    states: &States<'_>,
+    loads: Option<&[ExternalForces]>,
+    with_reactions: bool,
+) -> (Vec<f64>, Option<Vec<f64>>) {
     let dof = model.dof();
     let nb = model.body_count();
     let width = dof + if with_reactions { 2 * nb } else { 0 };
     let mut out = vec![0.0; states.n * width];
-    for_each_sample(model, states.n, width, &mut out, |data, k, row| {
+    for_each_sample_in(model, lent, states.n, width, &mut out, |data, k, row| {
         let [q, qd, qdd] = states.sample(k, dof);
         rnea(model, data, q, qd, qdd, loads.map(|l| &l[k]));
         row[..dof].copy_from_slice(&data.tau);
@@ -259,4 +299,44 @@ pub fn single_support(
 
 fn write_contact(row: &mut [f64], c: &ContactWrench) {
     row.copy_from_slice(&[c.force.x, c.force.y, c.moment, c.point.x, c.point.y]);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::test_models::gait_like;
+
+    /// The caller's buffers, reused call after call, give the batch's numbers bit for
+    /// bit, with and without loads and reactions, for one state and for a short trial.
+    #[test]
+    fn inverse_dynamics_in_the_callers_buffers_gives_the_batchs_bits() {
+        let model = gait_like();
+        let (dof, nb) = (model.dof(), model.body_count());
+        let mut data = Data::new(&model);
+        for n in [1, 3, 70] {
+            let x = |i: usize| (((i * 7919 + n * 104_729) % 2000) as f64 / 1000.0 - 1.0) * 2.0;
+            let values: Vec<f64> = (0..3 * n * dof).map(x).collect();
+            let (q, rest) = values.split_at(n * dof);
+            let (qd, qdd) = rest.split_at(n * dof);
+            let states = States::new(&model, q, qd, qdd).unwrap();
+            let rows: Vec<f64> = (0..n * nb * 3).map(|i| 50.0 * x(i + 11)).collect();
+            let loads = loads_from_rows(&model, &rows, n).unwrap();
+            for l in [None, Some(&loads[..])] {
+                for reactions in [false, true] {
+                    let bits = |(tau, rx): (Vec<f64>, Option<Vec<f64>>)| {
+                        let all = tau.into_iter().chain(rx.into_iter().flatten());
+                        all.map(f64::to_bits).collect::<Vec<_>>()
+                    };
+                    let batch = bits(inverse_dynamics(&model, &states, l, reactions));
+                    let here = bits(inverse_dynamics_in(&model, &mut data, &states, l, reactions));
+                    assert_eq!(
+                        batch,
+                        here,
+                        "n = {n}, loads {}, reactions {reactions}",
+                        l.is_some()
+                    );
+                }
+            }
+        }
+    }
 }

@@ -10,6 +10,7 @@ use super::kinematics::{center_of_mass, update_kinematics};
 use super::model::TreeModel;
 use super::rnea::{rnea, BodyForces};
 use crate::error::{py_float, Error, Result};
+use crate::samples::{self, Rows};
 use crate::spatial3::{Force, Vec3};
 
 const CHUNK: usize = 32;
@@ -69,12 +70,8 @@ fn fill_loads(loads: &mut BodyForces, sample: &[f64]) {
     }
 }
 
-/// Runs `per_sample(data, scratch, k, row)` on every sample, over chunks of [`CHUNK`]
-/// rows of `out`, with one [`TreeData`] and one `scratch()` per chunk. On the calling
-/// thread when rayon has one thread or the trial is one chunk (a short trial then
-/// pays no hand-over to the pool, about as much as its RNEA on a loaded host), and
-/// always when the caller lends its own work buffers `data` (building a [`TreeData`]
-/// costs about an RNEA).
+/// [`crate::samples::for_each_sample`] over [`CHUNK`]-row chunks with one [`TreeData`]
+/// per chunk, or the caller's own `data` (building a [`TreeData`] costs about an RNEA).
 fn for_each_sample_with<S, I, F>(
     model: &TreeModel,
     data: Option<&mut TreeData>,
@@ -87,26 +84,12 @@ fn for_each_sample_with<S, I, F>(
     I: Fn() -> S + Sync,
     F: Fn(&mut TreeData, &mut S, usize, &mut [f64]) + Sync,
 {
-    let run_chunk = |data: &mut TreeData, chunk: usize, rows: &mut [f64]| {
-        let mut s = scratch();
-        for (i, row) in rows.chunks_exact_mut(width).enumerate() {
-            let k = chunk * CHUNK + i;
-            if k < n {
-                per_sample(data, &mut s, k, row);
-            }
-        }
+    let rows = Rows {
+        n,
+        width,
+        chunk: CHUNK,
     };
-    // The whole trial as chunk 0 (sample k at row k): the same per-sample results.
-    match data {
-        Some(data) => run_chunk(data, 0, out),
-        None if n <= CHUNK || rayon::current_num_threads() == 1 => {
-            run_chunk(&mut TreeData::new(model), 0, out)
-        }
-        None => out
-            .par_chunks_mut(width * CHUNK)
-            .enumerate()
-            .for_each(|(chunk, rows)| run_chunk(&mut TreeData::new(model), chunk, rows)),
-    }
+    samples::for_each_sample(data, || TreeData::new(model), rows, out, scratch, per_sample);
 }
 
 fn for_each_sample<F>(model: &TreeModel, n: usize, width: usize, out: &mut [f64], per_sample: F)
