@@ -50,11 +50,23 @@ def test_one_state_gives_the_trials_numbers_whatever_its_form(model):
     rng = np.random.default_rng(3)
     q, qd, qdd = rng.uniform(-1.0, 1.0, (3, model.dof))
     trial = model.inverse_dynamics(q[None], qd[None], qdd[None])[0]
+    loads = rng.uniform(-100.0, 100.0, (1, model._core.body_count, 6))
+    loaded = model.inverse_dynamics(q[None], qd[None], qdd[None], loads)[0]
     strided = np.repeat(q, 2)[::2]  # not contiguous: the checked path
-    for state in [(q, qd, qdd), (q.tolist(), qd, qdd), (strided, qd, qdd)]:
+    for state in [(q, qd, qdd), (q.tolist(), qd, qdd), (strided, qd, qdd), (q, qd.tolist(), qdd)]:
         np.testing.assert_array_equal(model.inverse_dynamics(*state), trial)
+        np.testing.assert_array_equal(model.inverse_dynamics(*state, loads), loaded)
+    whole = np.round(q * 10)
+    np.testing.assert_array_equal(
+        model.inverse_dynamics(whole.astype(np.int64), qd, qdd),
+        model.inverse_dynamics(whole, qd, qdd),
+    )
     with pytest.raises(robowalk.ConfigError, match="23"):
         model.inverse_dynamics(q[:5], qd[:5], qdd[:5])
+    bad = q.copy()
+    bad[4] = np.inf
+    with pytest.raises(robowalk.GaitDataError, match=model.coordinate_names[4]):
+        model.inverse_dynamics(bad, qd, qdd)
 
 
 def test_one_state_calls_from_many_threads_give_the_same_numbers(model):

@@ -9,6 +9,8 @@ and the minimum-norm solution; the model's masses are the file's.
 
 from __future__ import annotations
 
+from concurrent.futures import ThreadPoolExecutor
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -42,6 +44,57 @@ _loads = st.lists(
 # --------------------------------------------------------------------------------------
 # API: shapes and dtypes
 # --------------------------------------------------------------------------------------
+def test_every_form_of_one_state_gives_the_trials_numbers_bit_for_bit(subject01):
+    # float64 arrays go straight to the core; lists, other dtypes and strided views take
+    # the checked path: the same numbers either way, with and without raw loads.
+    m = subject01
+    rng = np.random.default_rng(5)
+    q, qd, qdd = rng.uniform(-1.0, 1.0, (3, m.dof))
+    loads = rng.uniform(-100.0, 100.0, (1, m._core.body_count, 3))
+    trial = m.inverse_dynamics(q[None], qd[None], qdd[None])[0]
+    loaded = m.inverse_dynamics(q[None], qd[None], qdd[None], loads)[0]
+    strided = np.repeat(q, 2)[::2]
+    for state in [(q, qd, qdd), (q.tolist(), qd, qdd), (strided, qd, qdd), (q, qd.tolist(), qdd)]:
+        np.testing.assert_array_equal(m.inverse_dynamics(*state), trial)
+        np.testing.assert_array_equal(m.inverse_dynamics(*state, loads), loaded)
+    whole = np.round(q * 10)
+    np.testing.assert_array_equal(
+        m.inverse_dynamics(whole.astype(np.int64), qd, qdd), m.inverse_dynamics(whole, qd, qdd)
+    )
+
+
+def test_one_state_errors_name_what_is_wrong(subject01):
+    m = subject01
+    q = np.zeros(m.dof)
+    with pytest.raises(robowalk.ConfigError, match="10"):
+        m.inverse_dynamics(q[:5], q[:5], q[:5])
+    with pytest.raises(robowalk.ConfigError, match="same shape"):
+        m.inverse_dynamics(np.zeros((2, m.dof)), np.zeros((3, m.dof)), np.zeros((2, m.dof)))
+    bad = q.copy()
+    bad[3] = np.nan
+    with pytest.raises(robowalk.GaitDataError, match=m.coordinate_names[3]):
+        m.inverse_dynamics(bad, q, q)
+    with pytest.raises(robowalk.ConfigError, match="loads"):
+        m.inverse_dynamics(q, q, q, np.zeros((2, m._core.body_count, 3)))
+
+
+def test_one_state_calls_from_many_threads_give_the_same_numbers(subject01):
+    # A few states run in the model's own work buffers; a call that finds them taken by
+    # another thread builds its own.
+    m = subject01
+    states = np.random.default_rng(6).uniform(-1.0, 1.0, (16, 3, m.dof))
+    expected = [m.inverse_dynamics(*s) for s in states]
+
+    def run(k: int) -> bool:
+        return all(
+            np.array_equal(m.inverse_dynamics(*states[(k + i) % 16]), expected[(k + i) % 16])
+            for i in range(200)
+        )
+
+    with ThreadPoolExecutor(max_workers=4) as pool:
+        assert all(pool.map(run, range(8)))
+
+
 def test_one_state_in_gives_one_state_out_and_a_batch_gives_a_batch(subject01, walk_gait):
     m, g = subject01, walk_gait
     q, qd, qdd = g.q[:7], g.qd[:7], g.qdd[:7]

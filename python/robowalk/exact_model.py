@@ -26,7 +26,14 @@ from robowalk import _core
 from robowalk.errors import ConfigError, RobowalkError, real_array
 from robowalk.io.osim.exact import read_osim_exact
 from robowalk.io.osim.sagittal import sagittal_spec
-from robowalk.model import HumanModel, PointLoad, Sides, _StateArrays, _vector, load_wrenches
+from robowalk.model import (
+    HumanModel,
+    PointLoad,
+    Sides,
+    _StateArrays,
+    _vector,
+    load_wrenches,
+)
 from robowalk.tree_spec import TreeSpec
 
 __all__ = ["ExactModel"]
@@ -248,13 +255,16 @@ class ExactModel(_StateArrays):
         GaitDataError
             If a value is not finite.
         """
-        ready = _ready(self._core, q, qd, qdd, loads)
-        if ready is not None:
+        # Arrays go straight to the core, which checks their shapes and values.
+        arrays = type(q) is type(qd) is type(qdd) is np.ndarray
+        if arrays and (loads is None or type(loads) is np.ndarray):
             try:
-                tau = self._core.inverse_dynamics(*ready)
-                return tau[0] if np.ndim(q) == 1 else tau
-            except RobowalkError:
-                pass  # the checked path below raises its usual error
+                return self._core.inverse_dynamics(q, qd, qdd, loads)
+            except (RobowalkError, TypeError):
+                # Not float64 C-contiguous arrays of the core's shapes (lists, other
+                # dtypes, views), or values it refuses: the checked path below
+                # converts them or names the problem.
+                pass
         (qa, qda, qdda), single = self._states(q, qd, qdd)
         tau = self._core.inverse_dynamics(qa, qda, qdda, self._wrenches(loads, len(qa)))
         return tau[0] if single else tau
@@ -490,39 +500,6 @@ class ExactModel(_StateArrays):
     ) -> np.ndarray | None:
         """Loads as ``(n, n_bodies, 6)`` ground-frame spatial forces (moment, force)."""
         return load_wrenches(self, loads, n, len(self.body_names), dims=3)
-
-
-def _ready(
-    core: _core.Tree, q: object, qd: object, qdd: object, loads: object
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray | None] | None:
-    """The states (and loads) when they are already what the core reads: C-contiguous
-    float64 ``(n, dof)`` arrays (and an ``(n, n_bodies, 6)`` one), or ``(dof,)`` ones
-    without loads (one state, as a one-row trial), so that the inverse dynamics skips
-    the conversions (the core checks the values itself). Plain tests, no generators:
-    this runs on every call."""
-    if type(q) is not np.ndarray or type(qd) is not np.ndarray or type(qdd) is not np.ndarray:
-        return None  # lists and the like: the checked path
-    if q.ndim == 1:
-        if loads is not None or qd.ndim != 1 or qdd.ndim != 1:
-            return None
-        q, qd, qdd = q[None], qd[None], qdd[None]  # views, no copies
-    shape = q.shape
-    if len(shape) != 2 or shape[1] != core.dof or qd.shape != shape or qdd.shape != shape:
-        return None
-    for a in (q, qd, qdd):
-        if a.dtype is not _FLOAT64 or not a.flags.c_contiguous:
-            return None
-    if loads is None:
-        return q, qd, qdd, None
-    if type(loads) is not np.ndarray or loads.shape != (shape[0], core.body_count, 6):
-        return None
-    if loads.dtype is not _FLOAT64 or not loads.flags.c_contiguous:
-        return None
-    return q, qd, qdd, loads
-
-
-#: float64's dtype (a singleton, so ``is`` tests it).
-_FLOAT64 = np.dtype(np.float64)
 
 
 def _find_sides(model: ExactModel) -> Sides:

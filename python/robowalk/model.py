@@ -26,7 +26,14 @@ from numpy.typing import ArrayLike
 
 from robowalk import _core, datasets, scaling
 from robowalk._arrays import read_only
-from robowalk.errors import ConfigError, GaitDataError, ModelFileError, real_array, real_number
+from robowalk.errors import (
+    ConfigError,
+    GaitDataError,
+    ModelFileError,
+    RobowalkError,
+    real_array,
+    real_number,
+)
 from robowalk.io.osim import read_osim
 from robowalk.model_spec import ModelSpec
 
@@ -484,6 +491,16 @@ class HumanModel(_StateArrays):
         GaitDataError
             If a value is not finite (the message names the sample and coordinate).
         """
+        # Arrays go straight to the core, which checks their shapes and values.
+        arrays = type(q) is type(qd) is type(qdd) is np.ndarray
+        if arrays and (loads is None or type(loads) is np.ndarray):
+            try:
+                return self._core.inverse_dynamics(q, qd, qdd, loads)[0]
+            except (RobowalkError, TypeError):
+                # Not float64 C-contiguous arrays of the core's shapes (lists, other
+                # dtypes, views), or values it refuses: the checked path below
+                # converts them or names the problem.
+                pass
         states, single = self._states(q, qd, qdd)
         tau, _ = self._core.inverse_dynamics(*states, self._wrenches(loads, len(states[0])), False)
         return tau[0] if single else tau

@@ -83,6 +83,39 @@ pub fn expect_shape(a: &PyReadonlyArrayDyn<'_, f64>, name: &str, shape: &[Option
     )))
 }
 
+/// The shape of a state array `q`, `q̇` or `q̈` of `dof` coordinates: a trial
+/// `(n, dof)`, or one state `(dof,)` when all three are one-dimensional (read as a
+/// one-row trial). Checks each array's shape, naming it.
+pub fn state_shape(arrays: [(&PyReadonlyArrayDyn<'_, f64>, &str); 3], dof: usize) -> PyResult<StateShape> {
+    let one = arrays.iter().all(|(a, _)| a.ndim() == 1);
+    let expected: &[Option<usize>] = if one { &[Some(dof)] } else { &[None, Some(dof)] };
+    for (a, name) in arrays {
+        expect_shape(a, name, expected)?;
+    }
+    Ok(StateShape {
+        n: if one { 1 } else { arrays[0].0.shape()[0] },
+        one,
+    })
+}
+
+/// What [`state_shape`] found.
+#[derive(Clone, Copy, Debug)]
+pub struct StateShape {
+    /// Samples.
+    pub n: usize,
+    /// One state given as `(dof,)` arrays: results per state drop the sample axis.
+    pub one: bool,
+}
+
+impl StateShape {
+    /// The shape of a result with `per_state` values per state.
+    pub fn of(&self, per_state: &[usize]) -> Vec<usize> {
+        let mut shape = if self.one { vec![] } else { vec![self.n] };
+        shape.extend_from_slice(per_state);
+        shape
+    }
+}
+
 /// A new numpy array of `shape` from a flat vector.
 pub fn array<'py, T: numpy::Element>(
     py: Python<'py>,

@@ -11,13 +11,22 @@ use robowalk_core::human::{crba, Data, ExternalForces, HumanModel};
 use robowalk_core::spatial::{Force, Vec2};
 use robowalk_core::Error;
 
-use crate::convert::{array, config_error, dict_struct, expect_shape, flat, run_detached, to_py_err};
+use crate::convert::{
+    array, config_error, dict_struct, expect_shape, flat, run_detached, state_shape, to_py_err,
+};
 
 /// A planar human model built from a canonical spec dict (see `robowalk.model_spec`).
 #[pyclass(module = "robowalk._core", frozen)]
 pub struct Model {
     pub inner: HumanModel,
+    /// Work buffers for calls on a few states (building them costs about an RNEA); a
+    /// call that finds them taken (another thread) builds its own.
+    scratch: std::sync::Mutex<Data>,
 }
+
+/// Up to this many states, `inverse_dynamics` runs on the calling thread with
+/// [`Model::scratch`] instead of the batch's per-chunk buffers.
+const FEW_STATES: usize = 4;
 
 dict_struct! {
     /// `robowalk.model_spec.BodySpec` as a dict.
@@ -148,10 +157,7 @@ pub fn states<'a>(
     qd: &'a PyReadonlyArrayDyn<'_, f64>,
     qdd: &'a PyReadonlyArrayDyn<'_, f64>,
 ) -> PyResult<States<'a>> {
-    let dof = Some(model.dof());
-    for (a, name) in [(q, "q"), (qd, "qd"), (qdd, "qdd")] {
-        expect_shape(a, name, &[None, dof])?;
-    }
+    state_shape([(q, "q"), (qd, "qd"), (qdd, "qdd")], model.dof())?;
     States::new(model, flat(q, "q")?, flat(qd, "qd")?, flat(qdd, "qdd")?).map_err(to_py_err)
 }
 
@@ -190,7 +196,8 @@ impl Model {
     #[new]
     fn new(spec: ModelDict) -> PyResult<Self> {
         let inner = HumanModel::from_spec(&spec.spec()?).map_err(to_py_err)?;
-        Ok(Model { inner })
+        let scratch = std::sync::Mutex::new(Data::new(&inner));
+        Ok(Model { inner, scratch })
     }
 
     #[getter]
@@ -306,7 +313,8 @@ impl Model {
 
     /// Generalized forces `(n, dof)` and, if `reactions`, joint reaction forces in
     /// ground axes `(n, body_count, 2)`. `loads`: `(n, body_count, 3)` ground-frame
-    /// spatial forces `(moment about the ground origin, fx, fy)`.
+    /// spatial forces `(moment about the ground origin, fx, fy)`. One state may come as
+    /// `(dof,)` arrays (loads `(1, body_count, 3)`); the results then drop the sample axis.
     #[pyo3(signature = (q, qd, qdd, loads=None, reactions=false))]
     fn inverse_dynamics<'py>(
         &self,
@@ -318,13 +326,28 @@ impl Model {
         reactions: bool,
     ) -> PyResult<(Bound<'py, PyAny>, Option<Bound<'py, PyAny>>)> {
         let m = &self.inner;
+        let shape = state_shape([(&q, "q"), (&qd, "qd"), (&qdd, "qdd")], m.dof())?;
         let s = states(m, &q, &qd, &qdd)?;
         let loads = loads_of(m, loads.as_ref(), s.n)?;
-        let (tau, rx) = run_detached(py, || {
-            Ok(batch::inverse_dynamics(m, &s, loads.as_deref(), reactions))
-        })?;
-        let rx = rx.map(|r| array(py, r, &[s.n, m.body_count(), 2])).transpose()?;
-        Ok((array(py, tau, &[s.n, m.dof()])?, rx))
+        let scratch = if s.n <= FEW_STATES {
+            self.scratch.try_lock().ok()
+        } else {
+            None
+        };
+        let loads = loads.as_deref();
+        let (tau, rx) = match scratch {
+            Some(mut data) => {
+                let data = &mut *data;
+                run_detached(py, || {
+                    Ok(batch::inverse_dynamics_in(m, data, &s, loads, reactions))
+                })?
+            }
+            None => run_detached(py, || Ok(batch::inverse_dynamics(m, &s, loads, reactions)))?,
+        };
+        let rx = rx
+            .map(|r| array(py, r, &shape.of(&[m.body_count(), 2])))
+            .transpose()?;
+        Ok((array(py, tau, &shape.of(&[m.dof()]))?, rx))
     }
 
     /// The Newton–Euler check at one state: generalized forces `(dof,)` and joint

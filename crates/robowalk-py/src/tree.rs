@@ -11,7 +11,9 @@ use robowalk_core::tree::{
 };
 use robowalk_core::Error;
 
-use crate::convert::{array, dict_struct, expect_shape, flat, run_detached, to_py_err};
+use crate::convert::{
+    array, dict_struct, expect_shape, flat, run_detached, state_shape, to_py_err, StateShape,
+};
 
 /// A 3D model built from a spec dict (see `robowalk.tree_spec`).
 #[pyclass(module = "robowalk._core", frozen)]
@@ -211,8 +213,8 @@ impl TreeDict {
     }
 }
 
-/// `(q, q̇, q̈, n)`: a trial's states as flat slices and its number of samples.
-type StateSlices<'a> = (&'a [f64], &'a [f64], &'a [f64], usize);
+/// `(q, q̇, q̈, shape)`: a trial's states as flat slices and their shape ([`state_shape`]).
+type StateSlices<'a> = (&'a [f64], &'a [f64], &'a [f64], StateShape);
 
 impl Tree {
     fn states<'a>(
@@ -221,20 +223,17 @@ impl Tree {
         qd: &'a PyReadonlyArrayDyn<'_, f64>,
         qdd: &'a PyReadonlyArrayDyn<'_, f64>,
     ) -> PyResult<StateSlices<'a>> {
-        let dof = Some(self.inner.dof());
-        for (a, name) in [(q, "q"), (qd, "qd"), (qdd, "qdd")] {
-            expect_shape(a, name, &[None, dof])?;
-        }
-        let n = q.shape()[0];
+        let shape = state_shape([(q, "q"), (qd, "qd"), (qdd, "qdd")], self.inner.dof())?;
+        let n = shape.n;
         for (a, name) in [(qd, "qd"), (qdd, "qdd")] {
-            if a.shape()[0] != n {
+            let rows = if shape.one { 1 } else { a.shape()[0] };
+            if rows != n {
                 return Err(to_py_err(Error::Gait(format!(
-                    "{name} has {} rows but q has {n}",
-                    a.shape()[0]
+                    "{name} has {rows} rows but q has {n}"
                 ))));
             }
         }
-        Ok((flat(q, "q")?, flat(qd, "qd")?, flat(qdd, "qdd")?, n))
+        Ok((flat(q, "q")?, flat(qd, "qd")?, flat(qdd, "qdd")?, shape))
     }
 
     /// `(n, body_count, 6)` loads (checked) as the core's body forces, or None.
@@ -324,7 +323,8 @@ impl Tree {
     }
 
     /// Generalized forces `(n, dof)`; `loads`: `(n, body_count, 6)` ground-frame spatial
-    /// forces `(moment about the ground origin, force)`.
+    /// forces `(moment about the ground origin, force)`. One state may come as `(dof,)`
+    /// arrays (loads `(1, body_count, 6)`); the result is then `(dof,)`.
     #[pyo3(signature = (q, qd, qdd, loads=None))]
     fn inverse_dynamics<'py>(
         &self,
@@ -335,7 +335,8 @@ impl Tree {
         loads: Option<PyReadonlyArrayDyn<'py, f64>>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let m = &self.inner;
-        let (q, qd, qdd, n) = self.states(&q, &qd, &qdd)?;
+        let (q, qd, qdd, shape) = self.states(&q, &qd, &qdd)?;
+        let n = shape.n;
         // The loads are read in place (no per-sample copy into the core's BodyForces).
         let rows = match loads.as_ref() {
             None => None,
@@ -358,7 +359,7 @@ impl Tree {
             }
             None => run_detached(py, || batch::inverse_dynamics_rows(m, [q, qd, qdd], rows))?,
         };
-        array(py, tau, &[n, m.dof()])
+        array(py, tau, &shape.of(&[m.dof()]))
     }
 
     /// Each joint's reaction on its child per sample: `(n, joints, 6)` = moment about the
@@ -373,7 +374,8 @@ impl Tree {
         loads: Option<PyReadonlyArrayDyn<'py, f64>>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let m = &self.inner;
-        let (q, qd, qdd, n) = self.states(&q, &qd, &qdd)?;
+        let (q, qd, qdd, shape) = self.states(&q, &qd, &qdd)?;
+        let n = shape.n;
         let loads = self.loads(loads.as_ref(), n)?;
         let out = run_detached(py, || batch::reactions(m, q, qd, qdd, loads.as_deref()))?;
         array(py, out, &[n, m.joints.len(), 6])
@@ -398,7 +400,8 @@ impl Tree {
         loads: Option<PyReadonlyArrayDyn<'py, f64>>,
     ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
         let m = &self.inner;
-        let (q, qd, qdd, n) = self.states(&q, &qd, &qdd)?;
+        let (q, qd, qdd, shape) = self.states(&q, &qd, &qdd)?;
+        let n = shape.n;
         let loads = self.loads(loads.as_ref(), n)?;
         let rows = run_detached(py, || {
             batch::contacts(m, [q, qd, qdd], loads.as_deref(), [feet.0, feet.1], &contact)
@@ -435,7 +438,8 @@ impl Tree {
         qdd: PyReadonlyArrayDyn<'py, f64>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let m = &self.inner;
-        let (q, qd, qdd, n) = self.states(&q, &qd, &qdd)?;
+        let (q, qd, qdd, shape) = self.states(&q, &qd, &qdd)?;
+        let n = shape.n;
         let out = run_detached(py, || batch::centers_of_mass(m, q, qd, qdd))?;
         array(py, out, &[n, 3, 3])
     }
@@ -483,7 +487,8 @@ impl Tree {
     ) -> PyResult<Bound<'py, PyAny>> {
         self.check_body(body)?;
         let m = &self.inner;
-        let (q, qd, qdd, n) = self.states(&q, &qd, &qdd)?;
+        let (q, qd, qdd, shape) = self.states(&q, &qd, &qdd)?;
+        let n = shape.n;
         let x = Vec3::new(local.0, local.1, local.2);
         let dof = m.dof();
         let out = run_detached(py, || {
@@ -587,7 +592,8 @@ impl Tree {
         qdd: PyReadonlyArrayDyn<'py, f64>,
     ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
         let m = &self.inner;
-        let (q, qd, qdd, n) = self.states(&q, &qd, &qdd)?;
+        let (q, qd, qdd, shape) = self.states(&q, &qd, &qdd)?;
+        let n = shape.n;
         let dof = m.dof();
         let nn = m.nodes.len();
         let (motion, slopes) = run_detached(py, || {
