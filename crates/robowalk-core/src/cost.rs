@@ -17,6 +17,7 @@ use crate::augmented::{
 use crate::error::{Error, Result};
 use crate::pso::Fitness;
 use crate::robot::{Design, LegGeometry};
+use crate::trig::acos;
 
 /// Which cost to minimize.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -325,8 +326,10 @@ pub fn evaluate(pre: &Precompute, window: &[SampleContext], design: &Design, spe
         if c.theta2 {
             for leg in &legs {
                 // On the knee-forward branch θ₂ ∈ [−π, 0], so |θ₂| = acos(cos θ₂).
+                // The arc cosine is the crate's own (`trig::acos`), so that the batched
+                // cost, which takes it on lanes, gives the same bits.
                 if leg.kin.cos_theta2 > cos_theta2_min {
-                    violation += (c.theta2_min - leg.kin.cos_theta2.min(1.0).acos()) / c.theta2_scale;
+                    violation += (c.theta2_min - acos(leg.kin.cos_theta2.min(1.0))) / c.theta2_scale;
                 }
             }
         }

@@ -18,6 +18,7 @@ use crate::robot::kinematics::{lane_kinematics, LaneKinematics, LaneLengths};
 use crate::robot::{Chord, Design, LegGeometry};
 use crate::simd::{LaneMask, Real, F8, LANES, M8, V8};
 use crate::spatial::Vec2;
+use crate::trig::acos_lanes;
 
 /// Scores `designs` (any number) over `window` into `out`, eight at a time.
 pub fn evaluate_many(
@@ -198,16 +199,17 @@ impl LaneTerms {
     }
 
     /// §9's θ₂ limit on each leg (left, then right) where `ok`: `(θ₂,min − |θ₂|)/scale`
-    /// with `|θ₂| = acos(cos θ₂)`; the arc cosine lane by lane, only where violated.
+    /// with `|θ₂| = acos(cos θ₂)` ([`acos_lanes`], the scalar cost's `acos` on lanes),
+    /// only when a lane is over the limit.
     #[inline(always)]
     fn theta2(&mut self, legs: [&LegLanes; 2], ok: M8, c: &Constraints, cos_min: F8) {
         for k in legs {
             let cos2 = k.kin.cos_theta2;
             let over = ok & cos2.gt(cos_min);
             if over.any() {
-                for i in (0..LANES).filter(|&i| over.lane(i)) {
-                    self.violation.0[i] += (c.theta2_min - cos2.0[i].min(1.0).acos()) / c.theta2_scale;
-                }
+                let theta2 = F8(acos_lanes(cos2.0.map(|v| v.min(1.0))));
+                let v = (F8::splat(c.theta2_min) - theta2) / F8::splat(c.theta2_scale);
+                Self::add(&mut self.violation, over, v);
             }
         }
     }

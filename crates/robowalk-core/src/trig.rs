@@ -20,6 +20,11 @@
 //! reduction does not cover — `|x| > 2¹⁶` (no joint turns that far), a result close to
 //! a multiple of π/2 where the reduction cancels more than 40 bits, or a non-finite
 //! `x` — fall back to the C library's `sin_cos`, in both entry points alike.
+//!
+//! [`acos`] / [`acos_lanes`] is fdlibm's `e_acos.c` for the θ₂ limit of the cost
+//! (docs/model.md §9): the same polynomials and the same IEEE operations, with its three
+//! branches (`|x| < 1/2`, `x ≤ −1/2`, `x ≥ 1/2`) all computed and one picked by a bit mask,
+//! so that lanes vectorize and one lane gives the bits of many (error below 1 ulp).
 
 /// Values handled together by [`sin_cos_slice`] (one AVX2 register of `f64`).
 const WIDTH: usize = 4;
@@ -158,6 +163,76 @@ fn kernel<const W: usize>(x: [f64; W], y: [f64; W]) -> ([f64; W], [f64; W]) {
     (sin, cos)
 }
 
+/// π/2 as a head and a tail, and π rounded (fdlibm `e_acos.c`).
+const PIO2_HI: f64 = f64::from_bits(0x3ff9_21fb_5444_2d18);
+/// See [`PIO2_HI`].
+const PIO2_LO: f64 = f64::from_bits(0x3c91_a626_3314_5c07);
+/// See [`PIO2_HI`].
+const PI: f64 = f64::from_bits(0x4009_21fb_5444_2d18);
+/// The numerator of fdlibm's rational `asin(√z)/√z − 1 ≈ z P(z)/Q(z)` (pS0–pS5).
+const PS: [f64; 6] = [
+    f64::from_bits(0x3fc5_5555_5555_5555),
+    f64::from_bits(0xbfd4_d612_03eb_6f7d),
+    f64::from_bits(0x3fc9_c155_0e88_4455),
+    f64::from_bits(0xbfa4_8228_b568_8f3b),
+    f64::from_bits(0x3f49_efe0_7501_b288),
+    f64::from_bits(0x3f02_3de1_0dfd_f709),
+];
+/// Its denominator, `1 + z (qS1 + …)` (qS1–qS4).
+const QS: [f64; 4] = [
+    f64::from_bits(0xc003_3a27_1c8a_2d4b),
+    f64::from_bits(0x4000_2ae5_9c59_8ac8),
+    f64::from_bits(0xbfe6_066c_1b8d_0159),
+    f64::from_bits(0x3fb3_b8c5_b12e_9282),
+];
+
+/// `acos x` (rad, in `[0, π]`; NaN outside `[−1, 1]`), the same bits as [`acos_lanes`]
+/// gives for `x`.
+#[inline]
+pub fn acos(x: f64) -> f64 {
+    acos_lanes([x])[0]
+}
+
+/// `acos` of every lane, fdlibm's `__ieee754_acos` without branches: all three of its
+/// cases are computed (a few operations more than one case) and each lane takes its
+/// own, so that every lane performs the IEEE operations of fdlibm's path for it. The
+/// one special case fdlibm tests for, `x = 1` (where its `x ≥ 1/2` formula would give
+/// `0/0`), is selected too; `|x| < 2⁻⁵⁷` needs none (the formula rounds to the same
+/// `π/2`), and `|x| > 1` or NaN come out NaN through the square root.
+#[inline(always)]
+pub fn acos_lanes<const W: usize>(x: [f64; W]) -> [f64; W] {
+    let ax = each::<W>(|k| x[k].abs());
+    // z = x² for |x| < 1/2, else (1 − |x|)/2 (exact for |x| ≥ 1/2).
+    let small: [bool; W] = std::array::from_fn(|k| ax[k] < 0.5);
+    let z = each::<W>(|k| blend(small[k], x[k] * x[k], (1.0 - ax[k]) * 0.5));
+    let p = each::<W>(|k| {
+        z[k] * (PS[0] + z[k] * (PS[1] + z[k] * (PS[2] + z[k] * (PS[3] + z[k] * (PS[4] + z[k] * PS[5])))))
+    });
+    let q = each::<W>(|k| 1.0 + z[k] * (QS[0] + z[k] * (QS[1] + z[k] * (QS[2] + z[k] * QS[3]))));
+    let r = each::<W>(|k| p[k] / q[k]);
+    let s = each::<W>(|k| z[k].sqrt());
+    // |x| < 1/2: π/2 − (x − (π/2_lo − x r)).
+    let near_zero = each::<W>(|k| PIO2_HI - (x[k] - (PIO2_LO - x[k] * r[k])));
+    // x ≤ −1/2: π − 2 (s + (r s − π/2_lo)).
+    let negative = each::<W>(|k| PI - 2.0 * (s[k] + (r[k] * s[k] - PIO2_LO)));
+    // x ≥ 1/2: 2 (s₀ + (r s + c)), s₀ = s with its low 32 bits cleared and
+    // c = (z − s₀²)/(s + s₀) the rest of √z.
+    let s0 = each::<W>(|k| f64::from_bits(s[k].to_bits() & 0xffff_ffff_0000_0000));
+    let c = each::<W>(|k| (z[k] - s0[k] * s0[k]) / (s[k] + s0[k]));
+    let positive = each::<W>(|k| 2.0 * (s0[k] + (r[k] * s[k] + c[k])));
+    each::<W>(|k| {
+        let large = blend(x[k] < 0.0, negative[k], positive[k]);
+        blend(x[k] == 1.0, 0.0, blend(small[k], near_zero[k], large))
+    })
+}
+
+/// `a` if `m`, else `b`, as a bit mask (which vectorizes where a branch would not).
+#[inline(always)]
+fn blend(m: bool, a: f64, b: f64) -> f64 {
+    let m = (m as u64).wrapping_neg();
+    f64::from_bits((a.to_bits() & m) | (b.to_bits() & !m))
+}
+
 /// `[f(0), f(1), …]`: one element-wise step over the lanes.
 #[inline(always)]
 fn each<const W: usize>(f: impl Fn(usize) -> f64) -> [f64; W] {
@@ -182,6 +257,46 @@ mod tests {
         key(a).abs_diff(key(b))
     }
 
+    /// A double-double: the value `hi + lo`, `|lo| ≤ ulp(hi)/2`.
+    type Dd = (f64, f64);
+
+    /// Two-sum and two-product without FMA (Dekker), enough for a test.
+    fn two_sum(a: f64, b: f64) -> Dd {
+        let s = a + b;
+        let bb = s - a;
+        (s, (a - (s - bb)) + (b - bb))
+    }
+
+    fn split(a: f64) -> Dd {
+        let t = 134_217_729.0 * a;
+        let hi = t - (t - a);
+        (hi, a - hi)
+    }
+
+    fn two_prod(a: f64, b: f64) -> Dd {
+        let p = a * b;
+        let ((ah, al), (bh, bl)) = (split(a), split(b));
+        (p, ((ah * bh - p) + ah * bl + al * bh) + al * bl)
+    }
+
+    fn mul((ah, al): Dd, (bh, bl): Dd) -> Dd {
+        let (p, e) = two_prod(ah, bh);
+        two_sum(p, e + ah * bl + al * bh)
+    }
+
+    fn add((ah, al): Dd, (bh, bl): Dd) -> Dd {
+        let (s, e) = two_sum(ah, bh);
+        two_sum(s, e + al + bl)
+    }
+
+    /// A double-double over a double: the quotient's head, then the remainder's.
+    fn div((ah, al): Dd, b: f64) -> Dd {
+        let q = ah / b;
+        let (p, e) = two_prod(q, b);
+        let q2 = (((ah - p) - e) + al) / b;
+        two_sum(q, q2)
+    }
+
     /// `sin` and `cos` in double-double arithmetic from their Taylor series after a
     /// reduction by π/2 to 160 bits: an independent reference good to ~1e-30.
     fn reference(x: f64) -> (f64, f64) {
@@ -189,22 +304,6 @@ mod tests {
         // π/2 as three doubles (head, middle, tail).
         const P: [f64; 3] = [FRAC_PI_2, 6.123_233_995_736_766e-17, -1.497_384_904_859_169_7e-33];
         let n = (x / FRAC_PI_2).round();
-        // Two-sum and two-product without FMA (Dekker), enough for a test.
-        let two_sum = |a: f64, b: f64| {
-            let s = a + b;
-            let bb = s - a;
-            (s, (a - (s - bb)) + (b - bb))
-        };
-        let split = |a: f64| {
-            let t = 134_217_729.0 * a;
-            let hi = t - (t - a);
-            (hi, a - hi)
-        };
-        let two_prod = |a: f64, b: f64| {
-            let p = a * b;
-            let ((ah, al), (bh, bl)) = (split(a), split(b));
-            (p, ((ah * bh - p) + ah * bl + al * bh) + al * bl)
-        };
         let (mut hi, mut lo) = (x, 0.0);
         for p in P {
             let (ph, pl) = two_prod(n, p);
@@ -214,21 +313,6 @@ mod tests {
         }
         let (hi, lo) = two_sum(hi, lo);
         // Taylor series in double-double.
-        let mul = |(ah, al): (f64, f64), (bh, bl): (f64, f64)| {
-            let (p, e) = two_prod(ah, bh);
-            two_sum(p, e + ah * bl + al * bh)
-        };
-        let add = |(ah, al): (f64, f64), (bh, bl): (f64, f64)| {
-            let (s, e) = two_sum(ah, bh);
-            two_sum(s, e + al + bl)
-        };
-        // A double-double over a double: the quotient's head, then the remainder's.
-        let div = |(ah, al): (f64, f64), b: f64| {
-            let q = ah / b;
-            let (p, e) = two_prod(q, b);
-            let q2 = (((ah - p) - e) + al) / b;
-            two_sum(q, q2)
-        };
         let y = (hi, lo);
         let y2 = mul(y, y);
         let (mut sin, mut cos) = ((0.0, 0.0), (0.0, 0.0));
@@ -250,6 +334,42 @@ mod tests {
             2 => (-s, -c),
             _ => (-c, s),
         }
+    }
+
+    /// `asin u` for `|u| ≤ 1/2` given as a double-double, from its Taylor series
+    /// `Σ (2k)!/(4ᵏ (k!)² (2k + 1)) u²ᵏ⁺¹` (60 terms: below 1e-35 at `|u| = 1/2`).
+    fn asin_series(u: Dd) -> Dd {
+        let u2 = mul(u, u);
+        let (mut sum, mut power) = ((0.0, 0.0), u);
+        for k in 0..60 {
+            let n = (2 * k + 1) as f64;
+            sum = add(sum, div(power, n));
+            // power = (2k)!/(4ᵏ (k!)²) u²ᵏ⁺¹; consecutive coefficients have the
+            // ratio (2k + 1)/(2k + 2).
+            power = div(mul(mul(power, u2), (n, 0.0)), (2 * k + 2) as f64);
+        }
+        sum
+    }
+
+    /// `acos x` for `|x| ≤ 1` in double-double arithmetic, rounded once: `π/2 − asin x`
+    /// for `|x| ≤ 1/2`, else `2 asin √((1 − |x|)/2)` (the argument exact, its root
+    /// refined to a double-double), reflected about π/2 for `x < 0`.
+    fn acos_reference(x: f64) -> f64 {
+        const HALF_PI: Dd = (PIO2_HI, PIO2_LO);
+        const PI_DD: Dd = (PI, 1.224_646_799_147_353_2e-16);
+        if x.abs() <= 0.5 {
+            let (h, l) = asin_series((x, 0.0));
+            let a = add(HALF_PI, (-h, -l));
+            return a.0 + a.1;
+        }
+        let t = (1.0 - x.abs()) * 0.5;
+        let s = t.sqrt();
+        let (p, e) = two_prod(s, s);
+        let root = two_sum(s, ((t - p) - e) / (2.0 * s));
+        let half = asin_series(root);
+        let a = add(half, half);
+        let a = if x < 0.0 { add(PI_DD, (-a.0, -a.1)) } else { a };
+        a.0 + a.1
     }
 
     #[test]
@@ -294,7 +414,72 @@ mod tests {
         }
     }
 
+    #[test]
+    fn acos_special_values() {
+        assert_eq!(acos(1.0).to_bits(), 0);
+        assert_eq!(acos(-1.0), PI + 2.0 * PIO2_LO);
+        assert_eq!(acos(0.0), PIO2_HI);
+        assert_eq!(acos(-0.0), PIO2_HI);
+        assert_eq!(acos(1e-300), PIO2_HI);
+        assert_eq!(acos(f64::MIN_POSITIVE / 4.0), PIO2_HI);
+        for x in [
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            1.0f64.next_up(),
+            (-1.0f64).next_down(),
+            2.0,
+            -3.0,
+        ] {
+            assert!(acos(x).is_nan(), "acos({x}) = {}", acos(x));
+        }
+        for x in [
+            0.5,
+            -0.5,
+            0.5f64.next_down(),
+            0.5f64.next_up(),
+            1.0f64.next_down(),
+            (-1.0f64).next_up(),
+        ] {
+            assert!(ulps(acos(x), acos_reference(x)) <= 1, "{x}");
+        }
+    }
+
+    #[test]
+    fn acos_within_one_ulp_on_a_dense_sweep() {
+        let mut worst = 0;
+        let mut check = |x: f64| {
+            let a = acos(x);
+            worst = worst.max(ulps(a, acos_reference(x)));
+            // The C library's acos (correctly rounded in glibc) is at most as far.
+            assert!(ulps(a, x.acos()) <= 1, "{x}: {a} vs {}", x.acos());
+        };
+        for i in -199_999..=199_999 {
+            check(i as f64 * 5e-6 + 1.234_567e-9);
+        }
+        // Close to ±1, where the argument of the root has few bits.
+        for k in 1..=20_000u64 {
+            check(f64::from_bits(1.0f64.to_bits() - k * 997));
+            check(-f64::from_bits(1.0f64.to_bits() - k * 997));
+        }
+        assert!(worst <= 1, "worst error {worst} ulp");
+    }
+
     proptest! {
+        #[test]
+        fn acos_lanes_equal_scalar_bit_for_bit(xs in proptest::array::uniform8(-1.0f64..=1.0)) {
+            let lanes = acos_lanes(xs);
+            for (x, a) in xs.iter().zip(lanes) {
+                prop_assert_eq!(a.to_bits(), acos(*x).to_bits());
+            }
+        }
+
+        #[test]
+        fn acos_within_one_ulp_of_the_reference(x in -1.0f64..=1.0) {
+            let a = acos(x);
+            prop_assert!(ulps(a, acos_reference(x)) <= 1, "{} {} {}", x, a, acos_reference(x));
+        }
+
         #[test]
         fn slice_equals_scalar_bit_for_bit(xs in proptest::collection::vec(-40.0f64..40.0, 0..19)) {
             let mut xs = xs;
