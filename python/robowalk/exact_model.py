@@ -256,8 +256,12 @@ class ExactModel(_StateArrays):
             If a value is not finite.
         """
         # Arrays go straight to the core, which checks their shapes and values.
-        arrays = type(q) is type(qd) is type(qdd) is np.ndarray
-        if arrays and (loads is None or type(loads) is np.ndarray):
+        if (
+            type(q) is np.ndarray
+            and type(qd) is np.ndarray
+            and type(qdd) is np.ndarray
+            and (loads is None or type(loads) is np.ndarray)
+        ):
             try:
                 return self._core.inverse_dynamics(q, qd, qdd, loads)
             except (RobowalkError, TypeError):

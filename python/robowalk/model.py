@@ -492,8 +492,12 @@ class HumanModel(_StateArrays):
             If a value is not finite (the message names the sample and coordinate).
         """
         # Arrays go straight to the core, which checks their shapes and values.
-        arrays = type(q) is type(qd) is type(qdd) is np.ndarray
-        if arrays and (loads is None or type(loads) is np.ndarray):
+        if (
+            type(q) is np.ndarray
+            and type(qd) is np.ndarray
+            and type(qdd) is np.ndarray
+            and (loads is None or type(loads) is np.ndarray)
+        ):
             try:
                 return self._core.inverse_dynamics(q, qd, qdd, loads)[0]
             except (RobowalkError, TypeError):
