@@ -246,6 +246,18 @@ impl Pose {
         Motion::new(m.w, m.v + cross(&m.w, &self.p))
     }
 
+    /// [`Pose::motion_to_child`] for a translation along `e_k` (`R = 1`, `p = p_k e_k`).
+    #[inline]
+    pub fn motion_to_child_along(&self, k: usize, m: &Motion) -> Motion {
+        Motion::new(m.w, add_cross_axis(&m.v, &m.w, k, component(&self.p, k)))
+    }
+
+    /// [`Pose::force_to_parent`] for a translation along `e_k` (`R = 1`, `p = p_k e_k`).
+    #[inline]
+    pub fn force_to_parent_along(&self, k: usize, f: &Force) -> Force {
+        Force::new(add_cross_axis(&f.n, &f.f, k, -component(&self.p, k)), f.f)
+    }
+
     /// [`Pose::force_to_parent`] for a pose with `p = 0`.
     #[inline]
     pub fn force_to_parent_rotated(&self, f: &Force) -> Force {
@@ -277,6 +289,52 @@ pub fn cross(a: &Vec3, b: &Vec3) -> Vec3 {
         a.z * b.x - a.x * b.z,
         a.x * b.y - a.y * b.x,
     )
+}
+
+/// `base + w × (t e_k)`, written with the two components of the product that are not
+/// exact zeros: with `(k, i, j)` cyclic, `(w × t e_k)ᵢ = w_j t`, `(w × t e_k)ⱼ = −(wᵢ t)`
+/// (the same values as `base + cross(w, t e_k)`, up to the sign of a zero sum).
+/// `base + (t e_k) × w` is `add_cross_axis(base, w, k, −t)`.
+#[inline(always)]
+pub fn add_cross_axis(base: &Vec3, w: &Vec3, k: usize, t: f64) -> Vec3 {
+    match k {
+        0 => Vec3::new(base.x, base.y + w.z * t, base.z - w.y * t),
+        1 => Vec3::new(base.x - w.z * t, base.y, base.z + w.x * t),
+        _ => Vec3::new(base.x + w.y * t, base.y - w.x * t, base.z),
+    }
+}
+
+/// `v_k`, without a bounds check.
+#[inline(always)]
+pub fn component(v: &Vec3, k: usize) -> f64 {
+    match k {
+        0 => v.x,
+        1 => v.y,
+        _ => v.z,
+    }
+}
+
+/// `v + x e_k`: `x` added to component `k` alone.
+#[inline(always)]
+pub fn add_along(v: &Vec3, k: usize, x: f64) -> Vec3 {
+    match k {
+        0 => Vec3::new(v.x + x, v.y, v.z),
+        1 => Vec3::new(v.x, v.y + x, v.z),
+        _ => Vec3::new(v.x, v.y, v.z + x),
+    }
+}
+
+/// `R (t e_k) + p`: column `k` of `R` times `t`, plus `p` (the same values as
+/// `mul(r, t e_k) + p`, up to the sign of a zero).
+#[inline(always)]
+pub fn mul_axis_add(r: &Mat3, k: usize, t: f64, p: &Vec3) -> Vec3 {
+    let m = &r.data.0;
+    let c = match k {
+        0 => &m[0],
+        1 => &m[1],
+        _ => &m[2],
+    };
+    Vec3::new(c[0] * t + p.x, c[1] * t + p.y, c[2] * t + p.z)
 }
 
 /// `R v`, written out (rows of the column-major storage dotted with `v`).

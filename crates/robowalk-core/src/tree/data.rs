@@ -1,9 +1,10 @@
 //! Work buffers of the 3D model (Pinocchio's *data*) and the forward sweep every
 //! algorithm shares (docs/model.md §16.4): node poses, velocities and accelerations.
 
-use super::model::{AxisKind, Shape, SimbodyHdot, TreeModel};
+use super::model::{AxisKind, SimbodyHdot, TreeModel};
 use crate::spatial3::{
-    axis_angle_sin_cos, axis_rotation, cross, mat_mul, mat_mul_axis, mul, Force, Inertia, Motion, Pose, Vec3,
+    add_along, add_cross_axis, axis_angle_sin_cos, axis_rotation, component, cross, mat_mul, mat_mul_axis,
+    mul, mul_axis_add, Force, Inertia, Motion, Pose, Vec3,
 };
 
 /// Per-node buffers, allocated once per model and per thread.
@@ -93,13 +94,15 @@ pub fn forward_sweep(
     qdd: &[f64],
     base_acceleration: Vec3,
 ) {
-    sweep(model, data, [q, qd, qdd], base_acceleration, true);
+    sweep::<false>(model, data, [q, qd, qdd], base_acceleration, true);
 }
 
 /// The forward sweep; `poses`: also each node's pose in ground (RNEA without loads and
-/// without Simbody's CustomJoint term does not need them).
+/// without Simbody's CustomJoint term does not need them). `FORCES`: also each node's
+/// inertial force `f = I a + v ×* I v` into `data.f` (zero for a massless node), while
+/// its `v` and `a` are at hand (RNEA).
 #[inline(always)]
-pub fn sweep(
+pub fn sweep<const FORCES: bool>(
     model: &TreeModel,
     data: &mut TreeData,
     state: [&[f64]; 3],
@@ -107,7 +110,7 @@ pub fn sweep(
     poses: bool,
 ) {
     if model.balls.is_empty() {
-        sweep_rates(model, data, state, base_acceleration, poses);
+        sweep_shaped::<FORCES>(model, data, state, base_acceleration, poses);
         return;
     }
     // Ball and Free joints: OpenSim's speeds to the chain's rates (super::ball).
@@ -118,66 +121,273 @@ pub fn sweep(
     for b in &model.balls {
         b.to_rates(q, u, udot, &mut rates, &mut accels);
     }
-    sweep_rates(model, data, [q, &rates, &accels], base_acceleration, poses);
+    sweep_shaped::<FORCES>(model, data, [q, &rates, &accels], base_acceleration, poses);
     data.rates = rates;
     data.accels = accels;
 }
 
-/// The sweep on the chain's own coordinate rates.
+/// [`sweep_rates`] compiled with and without the poses (without, the compiler drops
+/// every pose product and keeps fewer values live).
 #[inline(always)]
-fn sweep_rates(
+fn sweep_shaped<const FORCES: bool>(
     model: &TreeModel,
     data: &mut TreeData,
     state: [&[f64]; 3],
     base_acceleration: Vec3,
     poses: bool,
 ) {
+    if poses {
+        sweep_rates::<FORCES, true>(model, data, state, base_acceleration);
+    } else {
+        sweep_rates::<FORCES, false>(model, data, state, base_acceleration);
+    }
+}
+
+/// The sweep on the chain's own coordinate rates.
+#[inline(always)]
+fn sweep_rates<const FORCES: bool, const POSES: bool>(
+    model: &TreeModel,
+    data: &mut TreeData,
+    state: [&[f64]; 3],
+    base_acceleration: Vec3,
+) {
     let [q, qd, qdd] = state;
     let a0 = Motion::new(Vec3::zeros(), base_acceleration);
     node_values(model, data, q);
+    // Every per-node buffer cut to the node count once (no bounds checks, no reloads of
+    // the buffers' addresses after each store).
+    let nodes = &model.nodes[..];
+    let n = nodes.len();
+    let (values, slopes, curvatures) = (&data.value[..n], &data.slope[..n], &data.curvature[..n]);
+    let (sines, cosines) = (&data.sin[..n], &data.cos[..n]);
+    let (xups, ground, vs, accs) = (
+        &mut data.xup[..n],
+        &mut data.pose[..n],
+        &mut data.v[..n],
+        &mut data.a[..n],
+    );
+    let (rates, forces, hdots) = (&mut data.rate[..n], &mut data.f[..n], &model.simbody_hdot[..n]);
     // The previous node's motion and pose, kept in registers: in a chain the parent is
     // usually the node just before, and reading back what was just stored, in pieces of
     // other widths, would stall on the store.
     let mut previous = (Motion::ZERO, a0, Pose::IDENTITY);
-    for (i, node) in model.nodes.iter().enumerate() {
+    for (i, node) in nodes.iter().enumerate() {
         let c = node.coordinate;
-        let (d, d1, d2) = (data.value[i], data.slope[i], data.curvature[i]);
+        let (d, d1, d2) = (values[i], slopes[i], curvatures[i]);
         let (qd_c, qdd_c) = (qd[c], qdd[c]);
         let rate = d1 * qd_c;
         let accel = d1 * qdd_c + d2 * qd_c * qd_c;
-        let xup = node_pose(node, d, (data.sin[i], data.cos[i]));
         let (vp, ap, pose_p) = match node.parent {
             None => (Motion::ZERO, a0, None),
             Some(p) if p + 1 == i => (previous.0, previous.1, Some(previous.2)),
-            Some(p) => (data.v[p], data.a[p], Some(data.pose[p])),
+            Some(p) => (vs[p], accs[p], Some(ground[p])),
         };
-        let pose = match pose_p {
-            Some(parent) if poses => compose_shaped(&parent, &xup, node.shape),
-            _ => xup,
+        let parent = if POSES { pose_p } else { None };
+        let joint = Joint {
+            d,
+            sin_cos: (sines[i], cosines[i]),
+            rate,
+            accel,
         };
-        let (vc, ac) = match node.shape {
-            Shape::Rotation => (xup.motion_to_child_rotated(&vp), xup.motion_to_child_rotated(&ap)),
-            Shape::AxisRotation(k) => (
-                xup.motion_to_child_about(k, &vp),
-                xup.motion_to_child_about(k, &ap),
-            ),
-            Shape::Translation => (xup.motion_to_child_shifted(&vp), xup.motion_to_child_shifted(&ap)),
-            Shape::General => (xup.motion_to_child(&vp), xup.motion_to_child(&ap)),
-        };
-        let (v, mut a) = add_joint_motion(node.kind, &node.axis, vc, ac, rate, accel);
-        data.xup[i] = xup;
-        data.rate[i] = rate;
-        if poses {
-            data.pose[i] = pose;
+        let (xup, v, mut a, pose) =
+            with_plan!(node.plan, node_motion(node, &joint, [&vp, &ap], parent.as_ref()));
+        xups[i] = xup;
+        rates[i] = rate;
+        if POSES {
+            ground[i] = pose;
         }
-        if let Some(h) = &model.simbody_hdot[i] {
-            let delta = simbody_hdot_term(model, data, h);
+        if let Some(h) = &hdots[i] {
+            let delta = simbody_hdot_term(nodes, ground, rates, h);
             a.w += pose.r.transpose() * delta;
         }
-        data.v[i] = v;
-        data.a[i] = a;
+        vs[i] = v;
+        accs[i] = a;
+        if FORCES {
+            forces[i] = if node.massless {
+                Force::ZERO
+            } else {
+                let iv = node.inertia.apply(&v);
+                node.inertia.apply(&a) + v.cross_force(&iv)
+            };
+        }
         previous = (v, a, pose);
     }
+}
+
+/// A node's displacement `d = f(q)`, the sine and cosine of its rotation's angle
+/// ([`node_values`]), its rate `ḋ` and acceleration `d̈`.
+struct Joint {
+    d: f64,
+    sin_cos: (f64, f64),
+    rate: f64,
+    accel: f64,
+}
+
+/// The families of [`Plan`], as [`node_motion`]'s and [`force_to_parent`]'s constant
+/// parameter (with the axis `k` as the other), so that each plan and axis gets its own
+/// straight-line code.
+pub(crate) mod family {
+    pub const TURN_AXIS: u8 = 0;
+    pub const TURN: u8 = 1;
+    pub const TURN_AXIS_AFTER: u8 = 2;
+    pub const TURN_AFTER: u8 = 3;
+    pub const SLIDE_AXIS: u8 = 4;
+    pub const SLIDE: u8 = 5;
+    pub const SLIDE_AXIS_AFTER: u8 = 6;
+    pub const SLIDE_AFTER: u8 = 7;
+}
+
+/// `f::<FAMILY, K>(args)` for the node's [`Plan`] (see [`family`]).
+macro_rules! with_plan {
+    ($plan:expr, $f:ident($($arg:expr),*)) => {{
+        use $crate::tree::data::family::*;
+        use $crate::tree::model::Plan;
+        match $plan {
+            Plan::TurnAxis(0) => $f::<TURN_AXIS, 0>($($arg),*),
+            Plan::TurnAxis(1) => $f::<TURN_AXIS, 1>($($arg),*),
+            Plan::TurnAxis(_) => $f::<TURN_AXIS, 2>($($arg),*),
+            Plan::Turn => $f::<TURN, 0>($($arg),*),
+            Plan::TurnAxisAfter(0) => $f::<TURN_AXIS_AFTER, 0>($($arg),*),
+            Plan::TurnAxisAfter(1) => $f::<TURN_AXIS_AFTER, 1>($($arg),*),
+            Plan::TurnAxisAfter(_) => $f::<TURN_AXIS_AFTER, 2>($($arg),*),
+            Plan::TurnAfter => $f::<TURN_AFTER, 0>($($arg),*),
+            Plan::SlideAxis(0) => $f::<SLIDE_AXIS, 0>($($arg),*),
+            Plan::SlideAxis(1) => $f::<SLIDE_AXIS, 1>($($arg),*),
+            Plan::SlideAxis(_) => $f::<SLIDE_AXIS, 2>($($arg),*),
+            Plan::Slide => $f::<SLIDE, 0>($($arg),*),
+            Plan::SlideAxisAfter(0) => $f::<SLIDE_AXIS_AFTER, 0>($($arg),*),
+            Plan::SlideAxisAfter(1) => $f::<SLIDE_AXIS_AFTER, 1>($($arg),*),
+            Plan::SlideAxisAfter(_) => $f::<SLIDE_AXIS_AFTER, 2>($($arg),*),
+            Plan::SlideAfter => $f::<SLIDE_AFTER, 0>($($arg),*),
+        }
+    }};
+}
+pub(crate) use with_plan;
+
+/// One node's `X_up`, velocity, acceleration and pose in ground (`parent ∘ X_up`; `X_up`
+/// without a parent pose) from its parent's `[v_p, a_p]`, for a node of [`family`] `F`
+/// about or along `e_K`: `X_up = X_tree ∘ E(d)` with the elementary motion's zeros
+/// skipped (a rotation keeps the tree's origin, `R_tree · 0 + p_tree`; a translation
+/// keeps its axes, `R_tree · 1`), the same values as the full composition; then
+/// `v = X v_p + S ḋ`, `a = X a_p + S d̈ + v ×ₘ S ḋ` ([`add_joint_motion`]).
+#[inline(always)]
+fn node_motion<const F: u8, const K: usize>(
+    node: &super::model::Node,
+    joint: &Joint,
+    [vp, ap]: [&Motion; 2],
+    parent: Option<&Pose>,
+) -> (Pose, Motion, Motion, Pose) {
+    use family::*;
+    let (tree, axis, d, (s, c)) = (&node.tree, &node.axis, joint.d, joint.sin_cos);
+    let (xup, vc, ac, pose) = match F {
+        TURN_AXIS => {
+            let e = axis_rotation(K, s, c);
+            let x = Pose::new(e, Vec3::zeros());
+            let pose = parent.map_or(x, |p| Pose::new(mat_mul_axis(&p.r, K, &e), p.p));
+            (
+                x,
+                x.motion_to_child_about(K, vp),
+                x.motion_to_child_about(K, ap),
+                pose,
+            )
+        }
+        TURN => {
+            let e = axis_angle_sin_cos(axis, s, c);
+            let x = Pose::new(e, Vec3::zeros());
+            let pose = parent.map_or(x, |p| Pose::new(mat_mul(&p.r, &e), p.p));
+            (
+                x,
+                x.motion_to_child_rotated(vp),
+                x.motion_to_child_rotated(ap),
+                pose,
+            )
+        }
+        TURN_AXIS_AFTER => general_step(
+            Pose::new(mat_mul_axis(&tree.r, K, &axis_rotation(K, s, c)), tree.p),
+            [vp, ap],
+            parent,
+        ),
+        TURN_AFTER => general_step(
+            Pose::new(mat_mul(&tree.r, &axis_angle_sin_cos(axis, s, c)), tree.p),
+            [vp, ap],
+            parent,
+        ),
+        SLIDE_AXIS => {
+            let x = Pose::translation(axis * d);
+            let along = component(&x.p, K);
+            let pose = parent.map_or(x, |p| Pose::new(p.r, mul_axis_add(&p.r, K, along, &p.p)));
+            (
+                x,
+                x.motion_to_child_along(K, vp),
+                x.motion_to_child_along(K, ap),
+                pose,
+            )
+        }
+        SLIDE => {
+            let x = Pose::translation(axis * d);
+            let pose = parent.map_or(x, |p| Pose::new(p.r, mul(&p.r, &x.p) + p.p));
+            (
+                x,
+                x.motion_to_child_shifted(vp),
+                x.motion_to_child_shifted(ap),
+                pose,
+            )
+        }
+        SLIDE_AXIS_AFTER => general_step(
+            Pose::new(tree.r, mul_axis_add(&tree.r, K, component(axis, K) * d, &tree.p)),
+            [vp, ap],
+            parent,
+        ),
+        _ => general_step(
+            Pose::new(tree.r, mul(&tree.r, &(axis * d)) + tree.p),
+            [vp, ap],
+            parent,
+        ),
+    };
+    let (rate, accel) = (joint.rate, joint.accel);
+    let (v, a) = match F {
+        TURN_AXIS | TURN_AXIS_AFTER => {
+            add_joint_motion_axis(AxisKind::Rotation, K, axis, vc, ac, rate, accel)
+        }
+        TURN | TURN_AFTER => add_joint_motion(AxisKind::Rotation, axis, vc, ac, rate, accel),
+        SLIDE_AXIS | SLIDE_AXIS_AFTER => {
+            add_joint_motion_axis(AxisKind::Translation, K, axis, vc, ac, rate, accel)
+        }
+        _ => add_joint_motion(AxisKind::Translation, axis, vc, ac, rate, accel),
+    };
+    (xup, v, a, pose)
+}
+
+/// [`node_motion`]'s `X_up`, `X v_p`, `X a_p` and pose for any `X_up`.
+#[inline(always)]
+fn general_step(x: Pose, [vp, ap]: [&Motion; 2], parent: Option<&Pose>) -> (Pose, Motion, Motion, Pose) {
+    let pose = match parent {
+        Some(p) => p.compose(&x),
+        None => x,
+    };
+    (x, x.motion_to_child(vp), x.motion_to_child(ap), pose)
+}
+
+/// A node's `Sᵀ f` (for a unit axis `s`, the moment or force along it) and `X f` (the
+/// force it passes to its parent), for a node of [`family`] `F` about or along `e_K`,
+/// with the products [`node_motion`] skips skipped too (the same values).
+#[inline(always)]
+pub(crate) fn node_force<const F: u8, const K: usize>(s: &Vec3, x: &Pose, f: &Force) -> (f64, Force) {
+    use family::*;
+    let along = match F {
+        TURN_AXIS | TURN_AXIS_AFTER => component(s, K) * component(&f.n, K),
+        SLIDE_AXIS | SLIDE_AXIS_AFTER => component(s, K) * component(&f.f, K),
+        TURN | TURN_AFTER => s.dot(&f.n),
+        _ => s.dot(&f.f),
+    };
+    let to_parent = match F {
+        TURN_AXIS => x.force_to_parent_about(K, f),
+        TURN => x.force_to_parent_rotated(f),
+        SLIDE_AXIS => x.force_to_parent_along(K, f),
+        SLIDE => x.force_to_parent_shifted(f),
+        _ => x.force_to_parent(f),
+    };
+    (along, to_parent)
 }
 
 /// Each node's `(f(q), f′(q), f″(q))` into `value`, `slope`, `curvature`, and the sine
@@ -186,15 +396,16 @@ fn sweep_rates(
 #[inline(always)]
 fn node_values(model: &TreeModel, data: &mut TreeData, q: &[f64]) {
     let n = model.nodes.len();
-    let (values, slopes, curvatures) = (
+    let (values, slopes, curvatures, angles) = (
         &mut data.value[..n],
         &mut data.slope[..n],
         &mut data.curvature[..n],
+        &mut data.angle[..n],
     );
     for (i, node) in model.nodes.iter().enumerate() {
         let (d, d1, d2) = node.function.eval_inline(q[node.coordinate]);
         (values[i], slopes[i], curvatures[i]) = (d, d1, d2);
-        data.angle[i] = match (node.kind, node.aligned) {
+        angles[i] = match (node.kind, node.aligned) {
             // Rot(±e_k, d) = Rot(e_k, ±d).
             (AxisKind::Rotation, Some(k)) => node.axis[k] * d,
             (AxisKind::Rotation, None) => d,
@@ -202,50 +413,6 @@ fn node_values(model: &TreeModel, data: &mut TreeData, q: &[f64]) {
         };
     }
     crate::trig::sin_cos_slice(&data.angle, &mut data.sin, &mut data.cos);
-}
-
-/// `parent ∘ xup` for an `xup` of the given shape, without the products by its zero
-/// origin (rotations) or unit axes (translations): the same values as
-/// [`Pose::compose`].
-#[inline(always)]
-fn compose_shaped(parent: &Pose, xup: &Pose, shape: Shape) -> Pose {
-    match shape {
-        Shape::AxisRotation(k) => Pose::new(mat_mul_axis(&parent.r, k, &xup.r), parent.p),
-        Shape::Rotation => Pose::new(mat_mul(&parent.r, &xup.r), parent.p),
-        Shape::Translation => Pose::new(parent.r, mul(&parent.r, &xup.p) + parent.p),
-        Shape::General => parent.compose(xup),
-    }
-}
-
-/// `X_up = X_tree ∘ E(d)` with the elementary motion's zeros skipped: a rotation keeps
-/// the tree's origin (`R_tree · 0 + p_tree`), a translation keeps its axes (`R_tree · 1`),
-/// so only `R_tree E` or `R_tree (a d)` is computed (the same values as the full
-/// composition).
-#[inline(always)]
-fn node_pose(node: &super::model::Node, d: f64, (s, c): (f64, f64)) -> Pose {
-    let tree = &node.tree;
-    match node.kind {
-        AxisKind::Rotation => {
-            // `s`, `c`: of the rotation's angle, see [`node_values`].
-            let e = match node.aligned {
-                Some(k) => axis_rotation(k, s, c),
-                None => axis_angle_sin_cos(&node.axis, s, c),
-            };
-            match (node.tree_is_identity, node.aligned) {
-                (true, _) => Pose::new(e, Vec3::zeros()),
-                (false, Some(k)) => Pose::new(mat_mul_axis(&tree.r, k, &e), tree.p),
-                (false, None) => Pose::new(mat_mul(&tree.r, &e), tree.p),
-            }
-        }
-        AxisKind::Translation => {
-            let t = node.axis * d;
-            if node.tree_is_identity {
-                Pose::translation(t)
-            } else {
-                Pose::new(tree.r, mul(&tree.r, &t) + tree.p)
-            }
-        }
-    }
 }
 
 /// The joint's own terms of `v = X v_p + S ḋ`, `a = X a_p + S d̈ + v ×ₘ S ḋ` for a unit
@@ -276,17 +443,49 @@ fn add_joint_motion(
     }
 }
 
+/// [`add_joint_motion`] for an axis `s = ±e_k`: `s ḋ` and `s d̈` have one component that
+/// is not zero, `s_k ḋ` and `s_k d̈`, and each product by `s ḋ` two
+/// ([`add_cross_axis`]); the same values, up to the sign of a zero.
+#[inline(always)]
+fn add_joint_motion_axis(
+    kind: AxisKind,
+    k: usize,
+    s: &Vec3,
+    vc: Motion,
+    ac: Motion,
+    rate: f64,
+    accel: f64,
+) -> (Motion, Motion) {
+    let sk = component(s, k);
+    let (t, u) = (sk * rate, sk * accel);
+    match kind {
+        AxisKind::Rotation => {
+            let v = Motion::new(add_along(&vc.w, k, t), vc.v);
+            let a = Motion::new(
+                add_cross_axis(&add_along(&ac.w, k, u), &v.w, k, t),
+                add_cross_axis(&ac.v, &v.v, k, t),
+            );
+            (v, a)
+        }
+        AxisKind::Translation => {
+            let v = Motion::new(vc.w, add_along(&vc.v, k, t));
+            let a = Motion::new(ac.w, add_cross_axis(&add_along(&ac.v, k, u), &v.w, k, t));
+            (v, a)
+        }
+    }
+}
+
 /// Simbody's extra angular acceleration of a CustomJoint ([`SimbodyHdot`]), ground axes.
-fn simbody_hdot_term(model: &TreeModel, data: &TreeData, h: &SimbodyHdot) -> Vec3 {
+fn simbody_hdot_term(nodes: &[super::model::Node], ground: &[Pose], rates: &[f64], h: &SimbodyHdot) -> Vec3 {
     // W_k ṙ_k (the axis in ground times its rate) and W_k per rotation slot.
     let mut w = [Vec3::zeros(); 3];
     let mut wr = [Vec3::zeros(); 3];
     let mut coord = [usize::MAX; 3];
     for (k, node) in h.rotations.iter().enumerate() {
         if let Some(n) = *node {
-            w[k] = data.pose[n].r * model.nodes[n].axis;
-            wr[k] = w[k] * data.rate[n];
-            coord[k] = model.nodes[n].coordinate;
+            w[k] = ground[n].r * nodes[n].axis;
+            wr[k] = w[k] * rates[n];
+            coord[k] = nodes[n].coordinate;
         }
     }
     let omega1: Vec3 = (0..3).filter(|&k| coord[k] == h.first).map(|k| wr[k]).sum();

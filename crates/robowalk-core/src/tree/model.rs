@@ -130,31 +130,54 @@ pub struct Node {
     pub inertia: Inertia,
     /// The OpenSim joint it belongs to.
     pub joint: usize,
-    /// Whether `tree` is the identity (the sweep then skips composing it).
-    pub tree_is_identity: bool,
-    /// The shape of `X_up` (a pure rotation or translation when `tree` is the identity),
-    /// so that the sweeps skip the terms that vanish.
-    pub shape: Shape,
     /// No body is fixed in this node (RNEA skips its inertial force).
     pub massless: bool,
     /// `Some(k)` when the node rotates about a coordinate axis, `axis = ±e_k` (most of
     /// OpenSim's axes): the sweep then builds `E(d)` directly, without Rodrigues' formula.
     pub aligned: Option<usize>,
+    /// What the sweeps compute for this node (its kind, shape and axis in one value).
+    pub plan: Plan,
 }
 
-/// The shape of a node's pose in its parent.
+/// A node's kind, the shape of its pose and whether its axis is a coordinate axis `±e_k`,
+/// in one value: the sweeps' one match per node. With `X_up = X_tree ∘ E(d)`, `X_tree` the
+/// identity or not ("after" a fixed pose), the products skip the terms that are exact
+/// zeros (an axis rotation's zeros and one, a translation's unit axes, the `S ḋ` of an
+/// axis `±e_k`), which gives the general products' values.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Shape {
-    /// Any rigid pose.
-    General,
-    /// A rotation about the parent's origin (`p = 0`).
-    Rotation,
-    /// A rotation about the parent's origin and its coordinate axis `e_k`: `R` differs
-    /// from the identity only in the plane of the two other axes, and the products by
-    /// it skip its known zeros and one.
-    AxisRotation(usize),
-    /// A translation (`R = 1`).
-    Translation,
+pub enum Plan {
+    /// A rotation about `±e_k` with the identity tree.
+    TurnAxis(usize),
+    /// A rotation about an oblique axis with the identity tree.
+    Turn,
+    /// A rotation about `±e_k` after a fixed pose.
+    TurnAxisAfter(usize),
+    /// A rotation about an oblique axis after a fixed pose.
+    TurnAfter,
+    /// A translation along `±e_k` with the identity tree.
+    SlideAxis(usize),
+    /// A translation along an oblique axis with the identity tree.
+    Slide,
+    /// A translation along `±e_k` after a fixed pose.
+    SlideAxisAfter(usize),
+    /// A translation along an oblique axis after a fixed pose.
+    SlideAfter,
+}
+
+impl Plan {
+    /// The plan of a node of `kind` about or along `axis`, after the identity or not.
+    pub fn new(kind: AxisKind, axis: &Vec3, identity: bool) -> Plan {
+        match (kind, coordinate_axis(axis), identity) {
+            (AxisKind::Rotation, Some(k), true) => Plan::TurnAxis(k),
+            (AxisKind::Rotation, None, true) => Plan::Turn,
+            (AxisKind::Rotation, Some(k), false) => Plan::TurnAxisAfter(k),
+            (AxisKind::Rotation, None, false) => Plan::TurnAfter,
+            (AxisKind::Translation, Some(k), true) => Plan::SlideAxis(k),
+            (AxisKind::Translation, None, true) => Plan::Slide,
+            (AxisKind::Translation, Some(k), false) => Plan::SlideAxisAfter(k),
+            (AxisKind::Translation, None, false) => Plan::SlideAfter,
+        }
+    }
 }
 
 impl SimbodyHdot {
@@ -315,14 +338,8 @@ impl TreeModel {
                 };
                 nodes.push(Node {
                     parent: base,
-                    tree_is_identity: identity,
-                    shape: match (identity, a.kind, aligned) {
-                        (false, _, _) => Shape::General,
-                        (true, AxisKind::Rotation, Some(k)) => Shape::AxisRotation(k),
-                        (true, AxisKind::Rotation, None) => Shape::Rotation,
-                        (true, AxisKind::Translation, _) => Shape::Translation,
-                    },
                     aligned,
+                    plan: Plan::new(a.kind, &axis, identity),
                     tree: pending,
                     kind: a.kind,
                     axis,

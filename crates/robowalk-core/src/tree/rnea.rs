@@ -1,9 +1,8 @@
 //! RNEA on the 3D model (docs/model.md §16.4): generalized forces and the force each node
 //! transmits, with external forces on bodies.
 
-use super::data::{sweep, TreeData};
+use super::data::{node_force, sweep, with_plan, TreeData};
 use super::model::TreeModel;
-use super::model::{AxisKind, Shape};
 use crate::spatial3::Force;
 
 /// External loads: one spatial force per OpenSim body, ground coordinates, moment about
@@ -62,15 +61,8 @@ fn rnea_body(
 ) {
     let [q, qd, qdd] = state;
     let poses = fext.is_some() || model.needs_poses;
-    sweep(model, data, [q, qd, qdd], a_ground, poses);
-    for (i, node) in model.nodes.iter().enumerate() {
-        data.f[i] = if node.massless {
-            Force::ZERO
-        } else {
-            let iv = node.inertia.apply(&data.v[i]);
-            node.inertia.apply(&data.a[i]) + data.v[i].cross_force(&iv)
-        };
-    }
+    // The sweep leaves each node's inertial force `I a + v ×* I v` in `data.f`.
+    sweep::<true>(model, data, [q, qd, qdd], a_ground, poses);
     if let Some(ext) = fext {
         for (body, load) in model.bodies.iter().zip(&ext.per_body) {
             // Most bodies carry no load (the walk's GRF act on the feet alone).
@@ -90,32 +82,29 @@ fn rnea_body(
 #[inline(always)]
 pub fn backward_pass(model: &TreeModel, data: &mut TreeData) {
     data.tau.iter_mut().for_each(|t| *t = 0.0);
+    let nodes = &model.nodes[..];
+    let n = nodes.len();
+    let (forces, xups, slopes, tau) = (
+        &mut data.f[..n],
+        &data.xup[..n],
+        &data.slope[..n],
+        &mut data.tau[..],
+    );
     // What node i − 1 receives from node i, kept in registers (a chain's usual case;
     // see the forward sweep); other parents accumulate in `data.f`.
     let mut from_next = Force::ZERO;
-    for i in (0..model.nodes.len()).rev() {
-        let node = &model.nodes[i];
-        let f = data.f[i] + from_next;
-        data.f[i] = f;
-        // Sᵀ f for a unit axis: the moment (rotation) or force (translation) along it.
-        let along = match node.kind {
-            AxisKind::Rotation => node.axis.dot(&f.n),
-            AxisKind::Translation => node.axis.dot(&f.f),
-        };
-        data.tau[node.coordinate] += data.slope[i] * along;
+    for i in (0..n).rev() {
+        let node = &nodes[i];
+        let f = forces[i] + from_next;
+        forces[i] = f;
+        let (along, fp) = with_plan!(node.plan, node_force(&node.axis, &xups[i], &f));
+        tau[node.coordinate] += slopes[i] * along;
         from_next = Force::ZERO;
         if let Some(p) = node.parent {
-            let x = &data.xup[i];
-            let fp = match node.shape {
-                Shape::Rotation => x.force_to_parent_rotated(&f),
-                Shape::AxisRotation(k) => x.force_to_parent_about(k, &f),
-                Shape::Translation => x.force_to_parent_shifted(&f),
-                Shape::General => x.force_to_parent(&f),
-            };
             if p + 1 == i {
                 from_next = fp;
             } else {
-                data.f[p] += fp;
+                forces[p] += fp;
             }
         }
     }
