@@ -150,12 +150,19 @@ fn knee_torque(tau0: f64, row: &[f64; 6], f: [F8; 6]) -> F8 {
     F8::splat(tau0) + s
 }
 
-/// [`CostTerms`], the violation and the finiteness of a batch, one lane per design,
-/// accumulated in the scalar cost's order (docs/model.md §9). A term is added where
-/// `ok` (the lanes that reach) and `+0` elsewhere, and `x + 0 = x` for every `x` but
-/// `−0`. No sum is ever `−0`: each starts at `+0` (or a positive LL₁ shortfall), and
-/// in round-to-nearest a sum is `−0` only if both addends are, so each lane's sums
-/// are bit-identical to the scalar ones.
+/// [`CostTerms`] and the violation of a batch, one lane per design, accumulated in the
+/// scalar cost's order (docs/model.md §9). A term is added where `ok` (the lanes that
+/// reach) and `+0` elsewhere, and `x + 0 = x` for every `x` but `−0`. No sum is ever
+/// `−0`: each starts at `+0` (or a positive LL₁ shortfall), and in round-to-nearest a
+/// sum is `−0` only if both addends are, so each lane's sums are bit-identical to the
+/// scalar ones.
+///
+/// The scalar cost's finiteness test (`Fx`, `Tm,L`, `Tm,R` finite at every reached
+/// sample) is not repeated: a non-finite `Fx` or stance `Tm` makes its sum of squares
+/// `+∞` or NaN for good (squares are `≥ 0`), and that sum enters the cost of either
+/// objective (`Fx²` both, `Tm,stance²` J₁/J₂, `Tm,L²` or `Tm,R²` J₃) as `w · (+∞ or
+/// NaN)`, never finite; a free leg's `Tm` is `+0`. So the cost is not finite exactly
+/// when the test would fail too, and [`CostSpec::finish`] scores both worst alike.
 struct LaneTerms {
     fx2: F8,
     tm_stance2: F8,
@@ -166,7 +173,6 @@ struct LaneTerms {
     samples: F8,
     stance_samples: F8,
     violation: F8,
-    finite: M8,
 }
 
 impl LaneTerms {
@@ -188,7 +194,6 @@ impl LaneTerms {
                     0.0
                 }
             }),
-            finite: M8::splat(true),
         }
     }
 
@@ -229,8 +234,8 @@ impl LaneTerms {
         }
     }
 
-    /// Lane `i`'s terms and violation, and whether they are finite.
-    fn lane(&self, i: usize) -> (CostTerms, f64, bool) {
+    /// Lane `i`'s terms and violation.
+    fn lane(&self, i: usize) -> (CostTerms, f64) {
         let t = CostTerms {
             fx2: self.fx2.0[i],
             tm_stance2: self.tm_stance2.0[i],
@@ -240,7 +245,7 @@ impl LaneTerms {
             samples: self.samples.0[i] as usize,
             stance_samples: self.stance_samples.0[i] as usize,
         };
-        (t, self.violation.0[i], self.finite.lane(i))
+        (t, self.violation.0[i])
     }
 }
 
@@ -280,11 +285,18 @@ fn kernel(
         let fx = seat.x;
         LaneTerms::add(&mut t.samples, ok, F8::splat(1.0));
         LaneTerms::add(&mut t.fx2, ok, fx * fx);
-        LaneTerms::add(&mut t.tm_left2, ok, fl.tm * fl.tm);
-        LaneTerms::add(&mut t.tm_right2, ok, fr.tm * fr.tm);
+        // A free leg's `Tm` is `+0` (`lane_forces`): its square adds `+0` to its sum,
+        // which leaves it unchanged (no sum is `−0`). So only the stance leg's torque is
+        // added.
         match ctx.phase.stance() {
-            Some(LEFT) => t.stance(fl.tm, ok, c),
-            Some(_) => t.stance(fr.tm, ok, c),
+            Some(LEFT) => {
+                LaneTerms::add(&mut t.tm_left2, ok, fl.tm * fl.tm);
+                t.stance(fl.tm, ok, c);
+            }
+            Some(_) => {
+                LaneTerms::add(&mut t.tm_right2, ok, fr.tm * fr.tm);
+                t.stance(fr.tm, ok, c);
+            }
             None => {}
         }
         if with_knees {
@@ -294,12 +306,10 @@ fn kernel(
             let kr = knee_torque(ctx.knee_tau0[RIGHT], &ctx.knee_point_map[RIGHT], f);
             LaneTerms::add(&mut t.knee2, ok, kl * kl + kr * kr);
         }
-        let finite = fx.finite() & fl.tm.finite() & fr.tm.finite();
-        t.finite = t.finite & (finite | !ok);
     }
     for (i, slot) in out.iter_mut().enumerate().take(designs.len()) {
-        let (terms, violation, finite) = t.lane(i);
-        *slot = spec.finish(terms, violation, finite);
+        let (terms, violation) = t.lane(i);
+        *slot = spec.finish(terms, violation, true);
     }
 }
 
