@@ -316,6 +316,7 @@ fn kernel(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::augmented::phase::Phase;
     use crate::test_models::{precompute, quarters};
     use rand::{RngExt, SeedableRng};
     use rand_chacha::ChaCha8Rng;
@@ -366,6 +367,44 @@ mod tests {
                 reached += (s.terms.samples > 0) as usize;
             }
             assert!(reached > 50, "too few designs reach: {reached}");
+        }
+    }
+
+    /// The kernel has no finiteness test of its own (see [`LaneTerms`]): a non-finite
+    /// acceleration of O in one single-support sample, or in one double-support sample,
+    /// scores every design that reaches it worst, as the scalar cost does, bit for bit.
+    #[test]
+    fn a_non_finite_sample_scores_worst_as_in_the_scalar_cost() {
+        let clean = precompute(quarters(40));
+        let designs: Vec<Design> = (0..2 * LANES)
+            .map(|i| Design::new(0.5 + 0.01 * i as f64, 0.55, 0.2, 0.5))
+            .collect();
+        let spec_of = |objective| CostSpec::new(objective);
+        for (phase, bad) in [(Phase::SspL, f64::INFINITY), (Phase::Dsp, f64::NAN)] {
+            let mut pre = clean.clone();
+            let k = pre
+                .samples
+                .iter()
+                .position(|s| s.phase == phase)
+                .expect("phase in fixture");
+            pre.samples[k].o.acc.x = bad;
+            for objective in [Objective::HumanInTheLoop, Objective::ForceAndTorque] {
+                let spec = spec_of(objective);
+                let mut batched = vec![Evaluation::WORST; designs.len()];
+                evaluate_many(&pre, &pre.samples, &designs, &spec, &mut batched);
+                let mut worst = 0;
+                for (d, b) in designs.iter().zip(&batched) {
+                    let s = evaluate(&pre, &pre.samples, d, &spec);
+                    assert_eq!(s.cost.to_bits(), b.cost.to_bits(), "{phase:?} {d:?}");
+                    assert_eq!(s.violation.to_bits(), b.violation.to_bits(), "{phase:?} {d:?}");
+                    worst += (b.cost == f64::INFINITY && b.violation == f64::INFINITY) as usize;
+                }
+                assert_eq!(
+                    worst,
+                    designs.len(),
+                    "{phase:?} {objective:?}: every design reaches"
+                );
+            }
         }
     }
 
