@@ -167,10 +167,21 @@ fn sweep_rates<const FORCES: bool, const POSES: bool>(
         &mut data.a[..n],
     );
     let (rates, forces, hdots) = (&mut data.rate[..n], &mut data.f[..n], &model.simbody_hdot[..n]);
-    // The previous node's motion and pose, kept in registers: in a chain the parent is
-    // usually the node just before, and reading back what was just stored, in pieces of
-    // other widths, would stall on the store.
-    let mut previous = (Motion::ZERO, a0, Pose::IDENTITY);
+    let mut out = Outputs {
+        nodes,
+        xups,
+        ground,
+        vs,
+        accs,
+        rates,
+        forces,
+        hdots,
+    };
+    // The previous node's motion, kept in registers: in a chain the parent is usually
+    // the node just before, and reading back what was just stored, in pieces of other
+    // widths, would stall on the store. Its pose is read back (carrying it too spills
+    // more than the load costs: Rajagopal's sweep, which needs the poses, is faster so).
+    let mut previous = (Motion::ZERO, a0);
     for (i, node) in nodes.iter().enumerate() {
         let c = node.coordinate;
         let (d, d1, d2) = (values[i], slopes[i], curvatures[i]);
@@ -179,8 +190,8 @@ fn sweep_rates<const FORCES: bool, const POSES: bool>(
         let accel = d1 * qdd_c + d2 * qd_c * qd_c;
         let (vp, ap, pose_p) = match node.parent {
             None => (Motion::ZERO, a0, None),
-            Some(p) if p + 1 == i => (previous.0, previous.1, Some(previous.2)),
-            Some(p) => (vs[p], accs[p], Some(ground[p])),
+            Some(p) if p + 1 == i => (previous.0, previous.1, Some(out.ground[p])),
+            Some(p) => (out.vs[p], out.accs[p], Some(out.ground[p])),
         };
         let parent = if POSES { pose_p } else { None };
         let joint = Joint {
@@ -189,29 +200,60 @@ fn sweep_rates<const FORCES: bool, const POSES: bool>(
             rate,
             accel,
         };
-        let (xup, v, mut a, pose) =
-            with_plan!(node.plan, node_motion(node, &joint, [&vp, &ap], parent.as_ref()));
-        xups[i] = xup;
-        rates[i] = rate;
-        if POSES {
-            ground[i] = pose;
-        }
-        if let Some(h) = &hdots[i] {
-            let delta = simbody_hdot_term(nodes, ground, rates, h);
+        previous = with_plan!(
+            node.plan,
+            node_step::<{ FORCES }, { POSES }>(&mut out, i, node, &joint, [&vp, &ap], parent.as_ref())
+        );
+    }
+}
+
+/// The sweep's per-node outputs, cut to the node count.
+struct Outputs<'a> {
+    nodes: &'a [super::model::Node],
+    xups: &'a mut [Pose],
+    ground: &'a mut [Pose],
+    vs: &'a mut [Motion],
+    accs: &'a mut [Motion],
+    rates: &'a mut [f64],
+    forces: &'a mut [Force],
+    hdots: &'a [Option<SimbodyHdot>],
+}
+
+/// Node `i` of the sweep, [`node_motion`] and what follows it compiled per plan (the
+/// results go to their buffers from registers, not through one merged value): stores
+/// `X_up`, the rate, the pose, Simbody's term, `v`, `a` and the inertial force; returns
+/// `(v, a)` for the next node.
+#[inline(always)]
+fn node_step<const F: u8, const K: usize, const FORCES: bool, const POSES: bool>(
+    out: &mut Outputs<'_>,
+    i: usize,
+    node: &super::model::Node,
+    joint: &Joint,
+    parents: [&Motion; 2],
+    parent: Option<&Pose>,
+) -> (Motion, Motion) {
+    let (xup, v, mut a, pose) = node_motion::<F, K>(node, joint, parents, parent);
+    out.xups[i] = xup;
+    out.rates[i] = joint.rate;
+    if POSES {
+        out.ground[i] = pose;
+        // (a model with Simbody's term always has the poses: `needs_poses`)
+        if let Some(h) = &out.hdots[i] {
+            let delta = simbody_hdot_term(out.nodes, out.ground, out.rates, h);
             a.w += pose.r.transpose() * delta;
         }
-        vs[i] = v;
-        accs[i] = a;
-        if FORCES {
-            forces[i] = if node.massless {
-                Force::ZERO
-            } else {
-                let iv = node.inertia.apply(&v);
-                node.inertia.apply(&a) + v.cross_force(&iv)
-            };
-        }
-        previous = (v, a, pose);
     }
+    out.vs[i] = v;
+    out.accs[i] = a;
+    if FORCES {
+        out.forces[i] = if node.massless {
+            Force::ZERO
+        } else {
+            let iv = node.inertia.apply(&v);
+            node.inertia.apply(&a) + v.cross_force(&iv)
+        };
+    }
+    (v, a)
 }
 
 /// A node's displacement `d = f(q)`, the sine and cosine of its rotation's angle
@@ -237,28 +279,29 @@ pub(crate) mod family {
     pub const SLIDE_AFTER: u8 = 7;
 }
 
-/// `f::<FAMILY, K>(args)` for the node's [`Plan`] (see [`family`]).
+/// `f::<FAMILY, K>(args)` for the node's [`Plan`] (see [`family`]);
+/// `f::<G, ...>(args)` calls `f::<FAMILY, K, G, ...>(args)`.
 macro_rules! with_plan {
-    ($plan:expr, $f:ident($($arg:expr),*)) => {{
+    ($plan:expr, $f:ident $(::<$($g:tt),*>)?($($arg:expr),*)) => {{
         use $crate::tree::data::family::*;
         use $crate::tree::model::Plan;
         match $plan {
-            Plan::TurnAxis(0) => $f::<TURN_AXIS, 0>($($arg),*),
-            Plan::TurnAxis(1) => $f::<TURN_AXIS, 1>($($arg),*),
-            Plan::TurnAxis(_) => $f::<TURN_AXIS, 2>($($arg),*),
-            Plan::Turn => $f::<TURN, 0>($($arg),*),
-            Plan::TurnAxisAfter(0) => $f::<TURN_AXIS_AFTER, 0>($($arg),*),
-            Plan::TurnAxisAfter(1) => $f::<TURN_AXIS_AFTER, 1>($($arg),*),
-            Plan::TurnAxisAfter(_) => $f::<TURN_AXIS_AFTER, 2>($($arg),*),
-            Plan::TurnAfter => $f::<TURN_AFTER, 0>($($arg),*),
-            Plan::SlideAxis(0) => $f::<SLIDE_AXIS, 0>($($arg),*),
-            Plan::SlideAxis(1) => $f::<SLIDE_AXIS, 1>($($arg),*),
-            Plan::SlideAxis(_) => $f::<SLIDE_AXIS, 2>($($arg),*),
-            Plan::Slide => $f::<SLIDE, 0>($($arg),*),
-            Plan::SlideAxisAfter(0) => $f::<SLIDE_AXIS_AFTER, 0>($($arg),*),
-            Plan::SlideAxisAfter(1) => $f::<SLIDE_AXIS_AFTER, 1>($($arg),*),
-            Plan::SlideAxisAfter(_) => $f::<SLIDE_AXIS_AFTER, 2>($($arg),*),
-            Plan::SlideAfter => $f::<SLIDE_AFTER, 0>($($arg),*),
+            Plan::TurnAxis(0) => $f::<TURN_AXIS, 0 $($(, $g)*)?>($($arg),*),
+            Plan::TurnAxis(1) => $f::<TURN_AXIS, 1 $($(, $g)*)?>($($arg),*),
+            Plan::TurnAxis(_) => $f::<TURN_AXIS, 2 $($(, $g)*)?>($($arg),*),
+            Plan::Turn => $f::<TURN, 0 $($(, $g)*)?>($($arg),*),
+            Plan::TurnAxisAfter(0) => $f::<TURN_AXIS_AFTER, 0 $($(, $g)*)?>($($arg),*),
+            Plan::TurnAxisAfter(1) => $f::<TURN_AXIS_AFTER, 1 $($(, $g)*)?>($($arg),*),
+            Plan::TurnAxisAfter(_) => $f::<TURN_AXIS_AFTER, 2 $($(, $g)*)?>($($arg),*),
+            Plan::TurnAfter => $f::<TURN_AFTER, 0 $($(, $g)*)?>($($arg),*),
+            Plan::SlideAxis(0) => $f::<SLIDE_AXIS, 0 $($(, $g)*)?>($($arg),*),
+            Plan::SlideAxis(1) => $f::<SLIDE_AXIS, 1 $($(, $g)*)?>($($arg),*),
+            Plan::SlideAxis(_) => $f::<SLIDE_AXIS, 2 $($(, $g)*)?>($($arg),*),
+            Plan::Slide => $f::<SLIDE, 0 $($(, $g)*)?>($($arg),*),
+            Plan::SlideAxisAfter(0) => $f::<SLIDE_AXIS_AFTER, 0 $($(, $g)*)?>($($arg),*),
+            Plan::SlideAxisAfter(1) => $f::<SLIDE_AXIS_AFTER, 1 $($(, $g)*)?>($($arg),*),
+            Plan::SlideAxisAfter(_) => $f::<SLIDE_AXIS_AFTER, 2 $($(, $g)*)?>($($arg),*),
+            Plan::SlideAfter => $f::<SLIDE_AFTER, 0 $($(, $g)*)?>($($arg),*),
         }
     }};
 }
