@@ -552,7 +552,14 @@ pub(crate) mod tests {
                     } else {
                         AxisKind::Translation
                     };
-                    let axis = [rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0), 1.0];
+                    // One axis in three along ±e_j (the sweeps' own plans for those).
+                    let axis = if rng.random_range(0..3) == 0 {
+                        let mut e = [0.0; 3];
+                        e[rng.random_range(0..3)] = if rng.random_range(0..2) == 0 { 1.0 } else { -1.0 };
+                        e
+                    } else {
+                        [rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0), 1.0]
+                    };
                     let c = if shared || k == 0 { own } else { own + 1 };
                     axes.push(AxisSpec {
                         kind,

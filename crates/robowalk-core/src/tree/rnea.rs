@@ -263,10 +263,17 @@ mod tests {
         }
     }
 
+    /// Every node plan's straight-line code against the general formulas.
     #[test]
     fn specialised_rnea_agrees_with_the_general_formulas_to_1e_12() {
+        let mut plans = std::collections::BTreeSet::new();
+        let mut seen = |model: &TreeModel| {
+            plans.extend(model.nodes.iter().map(|n| format!("{:?}", n.plan)));
+        };
         for seed in 0..40 {
-            check(&random_tree(8, seed), seed);
+            let model = random_tree(8, seed);
+            check(&model, seed);
+            seen(&model);
         }
         for spec in [trees::gait2392(), trees::rajagopal2016()] {
             let model = TreeModel::new(&spec).unwrap();
@@ -274,7 +281,10 @@ mod tests {
                 for seed in 0..4 {
                     check(&model, seed);
                 }
+                seen(&model);
             }
         }
+        // Every plan (8 kinds, the axis ones for each of e_x, e_y, e_z) is checked.
+        assert_eq!(plans.len(), 16, "plans checked: {plans:?}");
     }
 }
