@@ -155,19 +155,79 @@ pub fn forward_sweep(
     sweep_with(model, data, [q, qd, qdd], a_ground, |_, _, _, _| None);
 }
 
+/// The constant parameters of [`with_plan`]'s functions: a joint's kind and where its
+/// parent lies (`human::model::Plan`), so that each plan gets its own straight-line code.
+pub(crate) mod plan {
+    use crate::human::model::JointKind;
+
+    pub const REVOLUTE: u8 = 0;
+    pub const SLIDER_X: u8 = 1;
+    pub const SLIDER_Y: u8 = 2;
+
+    pub const GROUND: u8 = 0;
+    pub const PREVIOUS: u8 = 1;
+    pub const OTHER: u8 = 2;
+
+    /// The [`JointKind`] of a kind constant.
+    #[inline(always)]
+    pub const fn kind(k: u8) -> JointKind {
+        match k {
+            REVOLUTE => JointKind::Revolute,
+            SLIDER_X => JointKind::SliderX,
+            _ => JointKind::SliderY,
+        }
+    }
+}
+
+/// `f::<KIND, PARENT>(p, args)` for a joint's `Plan` (see [`plan`]; `p` the parent's
+/// index when it is not the ground or the body just before, else 0).
+macro_rules! with_plan {
+    ($plan:expr, $f:ident $(::<$g:tt>)? ($($arg:expr),*)) => {{
+        use $crate::human::data::plan::*;
+        use $crate::human::model::Plan;
+        match $plan {
+            Plan::RevoluteGround => $f::<REVOLUTE, GROUND $(, $g)?>(0, $($arg),*),
+            Plan::RevolutePrevious => $f::<REVOLUTE, PREVIOUS $(, $g)?>(0, $($arg),*),
+            Plan::RevoluteOther(p) => $f::<REVOLUTE, OTHER $(, $g)?>(p, $($arg),*),
+            Plan::SliderXGround => $f::<SLIDER_X, GROUND $(, $g)?>(0, $($arg),*),
+            Plan::SliderXPrevious => $f::<SLIDER_X, PREVIOUS $(, $g)?>(0, $($arg),*),
+            Plan::SliderXOther(p) => $f::<SLIDER_X, OTHER $(, $g)?>(p, $($arg),*),
+            Plan::SliderYGround => $f::<SLIDER_Y, GROUND $(, $g)?>(0, $($arg),*),
+            Plan::SliderYPrevious => $f::<SLIDER_Y, PREVIOUS $(, $g)?>(0, $($arg),*),
+            Plan::SliderYOther(p) => $f::<SLIDER_Y, OTHER $(, $g)?>(p, $($arg),*),
+        }
+    }};
+}
+pub(crate) use with_plan;
+
+/// The buffers the forward sweep writes, cut to the body count once (no reloads of the
+/// buffers' addresses after each store), and the revolute joints' sines and cosines.
+/// (The parent's motion and pose are read back from the buffers even when the parent is
+/// the body just before: carrying them in registers spilled more than it saved.)
+struct Sweep<'a> {
+    /// The revolute joints' sines and cosines in joint order, and the next one's index.
+    sines: &'a [f64],
+    cosines: &'a [f64],
+    next_revolute: usize,
+    xups: &'a mut [Transform],
+    poses: &'a mut [Transform],
+    vs: &'a mut [Motion],
+    accs: &'a mut [Motion],
+    fs: &'a mut [Force],
+}
+
 /// [`forward_sweep`] calling `per_body(i, pose, v, a)` as each body is reached; a
 /// returned force is stored in `data.f[i]` (RNEA computes the body forces there, while
 /// the motion is in registers).
 #[inline(always)]
-pub(crate) fn sweep_with(
+pub(crate) fn sweep_with<F: FnMut(usize, &Transform, Motion, Motion) -> Option<Force>>(
     model: &HumanModel,
     data: &mut Data,
     state: [&[f64]; 3],
     a_ground: Motion,
-    mut per_body: impl FnMut(usize, &Transform, Motion, Motion) -> Option<Force>,
+    mut per_body: F,
 ) {
     let [q, qd, qdd] = state;
-    // Slices cut to the body count let the compiler drop most bounds checks.
     let n = model.joints.len();
     // The revolute joints' angles, in joint order (the sliders need no sines).
     let mut revolute = 0;
@@ -184,32 +244,59 @@ pub(crate) fn sweep_with(
         &mut data.sin[..padded],
         &mut data.cos[..padded],
     );
-    let (sines, cosines) = (&data.sin[..revolute], &data.cos[..revolute]);
-    let mut next_revolute = 0;
-    let (xups, poses) = (&mut data.xup[..n], &mut data.pose[..n]);
-    let (vs, accs, fs) = (&mut data.v[..n], &mut data.a[..n], &mut data.f[..n]);
+    let mut sweep = Sweep {
+        sines: &data.sin[..revolute],
+        cosines: &data.cos[..revolute],
+        next_revolute: 0,
+        xups: &mut data.xup[..n],
+        poses: &mut data.pose[..n],
+        vs: &mut data.v[..n],
+        accs: &mut data.a[..n],
+        fs: &mut data.f[..n],
+    };
     for (i, joint) in model.joints.iter().enumerate() {
         let c = joint.coordinate;
-        let (v_parent, a_parent, pose_parent) = match joint.parent {
-            None => (Motion::ZERO, a_ground, Transform::IDENTITY),
-            Some(p) => (vs[p], accs[p], poses[p]),
-        };
-        let trig = if joint.kind == JointKind::Revolute {
-            next_revolute += 1;
-            (q[c], sines[next_revolute - 1], cosines[next_revolute - 1])
-        } else {
-            (q[c], 0.0, 1.0)
-        };
-        let (xup, v, a) = joint_step(joint.kind, &joint.tree, trig, qd[c], qdd[c], v_parent, a_parent);
-        let pose = pose_parent.then(&xup);
-        if let Some(f) = per_body(i, &pose, v, a) {
-            fs[i] = f;
-        }
-        accs[i] = a;
-        vs[i] = v;
-        poses[i] = pose;
-        xups[i] = xup;
+        let coordinate = (q[c], qd[c], qdd[c]);
+        with_plan!(
+            joint.plan,
+            sweep_node::<_>(i, joint, coordinate, a_ground, &mut sweep, &mut per_body)
+        );
     }
+}
+
+/// One body of [`sweep_with`], for a joint of kind `K` whose parent lies at `P` (body
+/// `p` for [`plan::OTHER`]).
+#[inline(always)]
+fn sweep_node<const K: u8, const P: u8, F: FnMut(usize, &Transform, Motion, Motion) -> Option<Force>>(
+    p: usize,
+    i: usize,
+    joint: &super::model::Joint,
+    (q, qd, qdd): (f64, f64, f64),
+    a_ground: Motion,
+    sweep: &mut Sweep<'_>,
+    per_body: &mut F,
+) {
+    let (v_parent, a_parent, pose_parent) = match P {
+        plan::GROUND => (Motion::ZERO, a_ground, Transform::IDENTITY),
+        plan::PREVIOUS => (sweep.vs[i - 1], sweep.accs[i - 1], sweep.poses[i - 1]),
+        _ => (sweep.vs[p], sweep.accs[p], sweep.poses[p]),
+    };
+    let trig = if K == plan::REVOLUTE {
+        let r = sweep.next_revolute;
+        sweep.next_revolute += 1;
+        (q, sweep.sines[r], sweep.cosines[r])
+    } else {
+        (q, 0.0, 1.0)
+    };
+    let (xup, v, a) = joint_step(plan::kind(K), &joint.tree, trig, qd, qdd, v_parent, a_parent);
+    let pose = pose_parent.then(&xup);
+    if let Some(f) = per_body(i, &pose, v, a) {
+        sweep.fs[i] = f;
+    }
+    sweep.accs[i] = a;
+    sweep.vs[i] = v;
+    sweep.poses[i] = pose;
+    sweep.xups[i] = xup;
 }
 
 /// Poses only (no velocities): the cheap sweep for positions and Jacobians.

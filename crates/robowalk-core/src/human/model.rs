@@ -36,6 +36,26 @@ pub struct Joint {
     pub tree: Transform,
     /// Index of the joint's coordinate in `q`.
     pub coordinate: usize,
+    /// Its kind and where its parent lies, fixed when the model is built (the sweeps
+    /// compile each plan as its own straight-line code).
+    pub(crate) plan: Plan,
+}
+
+/// A joint's kind and where its parent body lies (the ground, the body just before, or
+/// body `p` further back), one discriminant for the sweeps to branch on (see
+/// `human::data::with_plan`; RNEA's backward pass passes the force to the body just
+/// before in registers).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Plan {
+    RevoluteGround,
+    RevolutePrevious,
+    RevoluteOther(usize),
+    SliderXGround,
+    SliderXPrevious,
+    SliderXOther(usize),
+    SliderYGround,
+    SliderYPrevious,
+    SliderYOther(usize),
 }
 
 /// One rigid body of the expanded tree (virtual base bodies have zero inertia).
@@ -357,12 +377,25 @@ impl TreeBuilder {
         tree: Transform,
         coordinate: usize,
     ) {
+        let previous = parent.is_some_and(|p| p + 1 == self.joints.len());
+        let plan = match (kind, parent) {
+            (JointKind::Revolute, None) => Plan::RevoluteGround,
+            (JointKind::Revolute, Some(_)) if previous => Plan::RevolutePrevious,
+            (JointKind::Revolute, Some(p)) => Plan::RevoluteOther(p),
+            (JointKind::SliderX, None) => Plan::SliderXGround,
+            (JointKind::SliderX, Some(_)) if previous => Plan::SliderXPrevious,
+            (JointKind::SliderX, Some(p)) => Plan::SliderXOther(p),
+            (JointKind::SliderY, None) => Plan::SliderYGround,
+            (JointKind::SliderY, Some(_)) if previous => Plan::SliderYPrevious,
+            (JointKind::SliderY, Some(p)) => Plan::SliderYOther(p),
+        };
         self.joints.push(Joint {
             name: name.to_string(),
             kind,
             parent,
             tree,
             coordinate,
+            plan,
         });
     }
 

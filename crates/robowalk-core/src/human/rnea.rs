@@ -9,9 +9,9 @@
 //! `fᵢ` is then the force that the parent transmits to body `i` across joint `i`, in
 //! body-`i` coordinates with the moment about the joint centre: the joint reaction.
 
-use super::data::{subspace_component, sweep_with, Data};
+use super::data::{plan, subspace_component, sweep_with, with_plan, Data};
 use super::model::HumanModel;
-use crate::spatial::{Force, Motion, Vec2};
+use crate::spatial::{Force, Motion, Transform, Vec2};
 
 /// External loads on the bodies of a model: one spatial force per body, in **ground
 /// coordinates with the moment about the ground origin** (so loads given at ground
@@ -96,21 +96,36 @@ fn rnea_body(
     });
     // What body i − 1 receives from body i, kept in registers (the usual case; see the
     // sweep); other parents accumulate in `data.f`.
-    let (xups, fs) = (&data.xup[..n], &mut data.f[..n]);
+    let (xups, fs, tau) = (&data.xup[..n], &mut data.f[..n], &mut data.tau[..]);
     let mut from_next = Force::ZERO;
     for (i, joint) in model.joints.iter().enumerate().rev() {
-        let f = fs[i] + from_next;
-        fs[i] = f;
-        data.tau[joint.coordinate] = subspace_component(joint.kind, &f);
-        from_next = Force::ZERO;
-        if let Some(p) = joint.parent {
-            let fp = xups[i].force_to_parent(f);
-            if p + 1 == i {
-                from_next = fp;
-            } else {
-                fs[p] += fp;
-            }
-        }
+        with_plan!(
+            joint.plan,
+            backward_node(i, joint.coordinate, xups, fs, tau, &mut from_next)
+        );
+    }
+}
+
+/// One joint of RNEA's backward pass, for a joint of kind `K` whose parent lies at `P`
+/// (body `p` for [`plan::OTHER`]): `τᵢ = Sᵢᵀ fᵢ`, `f_λ(i) += Xᵢᵀ fᵢ`.
+#[inline(always)]
+fn backward_node<const K: u8, const P: u8>(
+    p: usize,
+    i: usize,
+    coordinate: usize,
+    xups: &[Transform],
+    fs: &mut [Force],
+    tau: &mut [f64],
+    from_next: &mut Force,
+) {
+    let f = fs[i] + *from_next;
+    fs[i] = f;
+    tau[coordinate] = subspace_component(plan::kind(K), &f);
+    *from_next = Force::ZERO;
+    match P {
+        plan::GROUND => {}
+        plan::PREVIOUS => *from_next = xups[i].force_to_parent(f),
+        _ => fs[p] += xups[i].force_to_parent(f),
     }
 }
 
@@ -130,7 +145,6 @@ pub fn joint_reaction_in_child(data: &Data, i: usize) -> Vec2 {
 mod tests {
     use super::*;
     use crate::human::data::{joint_transform, motion_subspace};
-    use crate::spatial::Transform;
     use crate::test_models::gait_like;
     use proptest::prelude::*;
 
