@@ -227,15 +227,15 @@ pub(crate) fn sweep_with<F: FnMut(usize, &Transform, Motion, Motion) -> Option<F
     a_ground: Motion,
     mut per_body: F,
 ) {
-    let [q, qd, qdd] = state;
+    // The three cut to the coordinate count (every coordinate is some joint's, so a
+    // shorter one would fail below anyway): one bounds check then covers all three.
+    let dof = model.dof();
+    let [q, qd, qdd] = state.map(|x| &x[..dof]);
     let n = model.joints.len();
     // The revolute joints' angles, in joint order (the sliders need no sines).
-    let mut revolute = 0;
-    for joint in &model.joints {
-        if joint.kind == JointKind::Revolute {
-            data.angle[revolute] = q[joint.coordinate];
-            revolute += 1;
-        }
+    let revolute = model.revolute_coordinates.len();
+    for (a, &c) in data.angle[..revolute].iter_mut().zip(&model.revolute_coordinates) {
+        *a = q[c];
     }
     let padded = crate::trig::padded(revolute);
     data.angle[revolute..padded].iter_mut().for_each(|a| *a = 0.0);

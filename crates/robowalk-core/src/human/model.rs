@@ -200,6 +200,9 @@ pub struct HumanModel {
     pub base: Option<BaseCoordinates>,
     /// For each coordinate, the joint that moves it.
     pub joint_of_coordinate: Vec<usize>,
+    /// The revolute joints' coordinates, in joint order (the angles the sweeps take
+    /// the sines and cosines of).
+    pub(crate) revolute_coordinates: Vec<usize>,
 }
 
 impl HumanModel {
@@ -269,6 +272,12 @@ impl HumanModel {
         for (j, joint) in builder.joints.iter().enumerate() {
             joint_of_coordinate[joint.coordinate] = j;
         }
+        let revolute_coordinates = builder
+            .joints
+            .iter()
+            .filter(|j| j.kind == JointKind::Revolute)
+            .map(|j| j.coordinate)
+            .collect();
         Ok(HumanModel {
             name: spec.name.clone(),
             joints: builder.joints,
@@ -278,6 +287,7 @@ impl HumanModel {
             gravity: Vec2::new(spec.gravity[0], spec.gravity[1]),
             base,
             joint_of_coordinate,
+            revolute_coordinates,
         })
     }
 
