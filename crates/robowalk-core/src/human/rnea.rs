@@ -85,15 +85,20 @@ fn rnea_body(
     // used while it is in registers), then the backward pass.
     let n = model.joints.len();
     let bodies = &model.bodies[..n];
-    let ext = fext.map(|e| &e.per_body[..n]);
-    sweep_with(model, data, state, a_ground, |i, pose, v, a| {
+    let inertial = |i: usize, v: Motion, a: Motion| {
         let inertia = &bodies[i].inertia;
-        let mut f = inertia.mul_motion(a) + v.cross_force(inertia.mul_motion(v));
-        if let Some(ext) = ext {
-            f -= pose.force_to_child(ext[i]);
+        inertia.mul_motion(a) + v.cross_force(inertia.mul_motion(v))
+    };
+    // The sweep compiled with and without loads (no test per body).
+    match fext {
+        None => sweep_with(model, data, state, a_ground, |i, _, v, a| Some(inertial(i, v, a))),
+        Some(e) => {
+            let ext = &e.per_body[..n];
+            sweep_with(model, data, state, a_ground, |i, pose, v, a| {
+                Some(inertial(i, v, a) - pose.force_to_child(ext[i]))
+            })
         }
-        Some(f)
-    });
+    }
     // What body i − 1 receives from body i, kept in registers (the usual case; see the
     // sweep); other parents accumulate in `data.f`.
     let (xups, fs, tau) = (&data.xup[..n], &mut data.f[..n], &mut data.tau[..]);
