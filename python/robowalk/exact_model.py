@@ -23,7 +23,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from robowalk import _core
-from robowalk.errors import ConfigError, RobowalkError, real_array
+from robowalk.errors import ConfigError, real_array
 from robowalk.io.osim.exact import read_osim_exact
 from robowalk.io.osim.sagittal import sagittal_spec
 from robowalk.model import (
@@ -31,6 +31,7 @@ from robowalk.model import (
     PointLoad,
     Sides,
     _StateArrays,
+    _straight_to_core,
     _vector,
     load_wrenches,
 )
@@ -255,20 +256,9 @@ class ExactModel(_StateArrays):
         GaitDataError
             If a value is not finite.
         """
-        # Arrays go straight to the core, which checks their shapes and values.
-        if (
-            type(q) is np.ndarray
-            and type(qd) is np.ndarray
-            and type(qdd) is np.ndarray
-            and (loads is None or type(loads) is np.ndarray)
-        ):
-            try:
-                return self._core.inverse_dynamics(q, qd, qdd, loads)
-            except (RobowalkError, TypeError):
-                # Not float64 C-contiguous arrays of the core's shapes (lists, other
-                # dtypes, views), or values it refuses: the checked path below
-                # converts them or names the problem.
-                pass
+        fast = _straight_to_core(self._core.inverse_dynamics, q, qd, qdd, loads)
+        if fast is not None:
+            return fast
         (qa, qda, qdda), single = self._states(q, qd, qdd)
         tau = self._core.inverse_dynamics(qa, qda, qdda, self._wrenches(loads, len(qa)))
         return tau[0] if single else tau

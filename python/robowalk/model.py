@@ -16,10 +16,10 @@ from __future__ import annotations
 
 import os
 import re
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from functools import cached_property
-from typing import TYPE_CHECKING, Literal, overload
+from typing import TYPE_CHECKING, Any, Literal, overload
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -491,20 +491,9 @@ class HumanModel(_StateArrays):
         GaitDataError
             If a value is not finite (the message names the sample and coordinate).
         """
-        # Arrays go straight to the core, which checks their shapes and values.
-        if (
-            type(q) is np.ndarray
-            and type(qd) is np.ndarray
-            and type(qdd) is np.ndarray
-            and (loads is None or type(loads) is np.ndarray)
-        ):
-            try:
-                return self._core.inverse_dynamics(q, qd, qdd, loads)[0]
-            except (RobowalkError, TypeError):
-                # Not float64 C-contiguous arrays of the core's shapes (lists, other
-                # dtypes, views), or values it refuses: the checked path below
-                # converts them or names the problem.
-                pass
+        fast = _straight_to_core(self._core.inverse_dynamics, q, qd, qdd, loads)
+        if fast is not None:
+            return fast[0]
         states, single = self._states(q, qd, qdd)
         tau, _ = self._core.inverse_dynamics(*states, self._wrenches(loads, len(states[0])), False)
         return tau[0] if single else tau
@@ -787,6 +776,26 @@ class HumanModel(_StateArrays):
     ) -> np.ndarray | None:
         """Loads as the core's ``(n, n_core_bodies, 3)`` ground-frame spatial forces."""
         return load_wrenches(self, loads, n, int(self._core.body_count), dims=2)
+
+
+def _straight_to_core(
+    call: Callable[..., Any], q: object, qd: object, qdd: object, loads: object
+) -> Any:
+    """``call(q, qd, qdd, loads)`` when the states (and loads) are numpy arrays, else
+    ``None``. The core checks their shapes and values; arrays it does not take as they
+    are (lists, other dtypes, views, wrong shapes) or values it refuses give ``None``,
+    so that the caller's checked path converts them or names the problem."""
+    if (
+        type(q) is np.ndarray
+        and type(qd) is np.ndarray
+        and type(qdd) is np.ndarray
+        and (loads is None or type(loads) is np.ndarray)
+    ):
+        try:
+            return call(q, qd, qdd, loads)
+        except (RobowalkError, TypeError):
+            return None
+    return None
 
 
 def load_wrenches(
