@@ -190,6 +190,65 @@ mod tests {
         (tau, f)
     }
 
+    /// A fixed-base tree whose joints take the plans a floating base does not: a
+    /// revolute root, revolute and planar joints after the body just before and after
+    /// another (the y slider always follows its planar joint's x slider).
+    fn every_plan() -> HumanModel {
+        use crate::human::ModelSpec;
+        use crate::test_models::{body, planar, revolute};
+        let bodies = (0..5)
+            .map(|i| {
+                body(
+                    &format!("b{i}"),
+                    1.0 + i as f64,
+                    [0.1, -0.05 * i as f64],
+                    0.02 + 0.01 * i as f64,
+                )
+            })
+            .collect();
+        let joints = vec![
+            revolute("j0", "a0", None, 0, 0.1, 0.9, 0.2),
+            revolute("j1", "a1", Some(0), 1, 0.0, -0.3, -0.4),
+            planar("j2", ["a2", "x2", "y2"], Some(1), 2, 0.05, -0.2, 0.3),
+            planar("j3", ["a3", "x3", "y3"], Some(0), 3, -0.1, 0.1, -0.6),
+            revolute("j4", "a4", Some(1), 4, 0.2, -0.1, 0.5),
+        ];
+        let coordinates = ["a0", "a1", "a2", "x2", "y2", "a3", "x3", "y3", "a4"]
+            .map(String::from)
+            .to_vec();
+        let spec = ModelSpec {
+            name: "every plan".into(),
+            gravity: [0.3, -9.81],
+            coordinates,
+            bodies,
+            joints,
+            frames: vec![],
+        };
+        HumanModel::from_spec(&spec).expect("valid fixture")
+    }
+
+    /// [`every_plan`] has six of the seven plans a spec can give (the seventh, an x
+    /// slider from the ground, is [`gait_like`]'s floating base).
+    #[test]
+    fn the_fixture_takes_every_reachable_plan() {
+        let plans: std::collections::BTreeSet<String> = every_plan()
+            .joints
+            .iter()
+            .map(|j| format!("{:?}", j.plan).split('(').next().unwrap().to_string())
+            .collect();
+        let expected = [
+            "RevoluteGround",
+            "RevoluteOther",
+            "RevolutePrevious",
+            "SliderXOther",
+            "SliderXPrevious",
+            "SliderYPrevious",
+        ];
+        for plan in expected {
+            assert!(plans.contains(plan), "{plan} missing from {plans:?}");
+        }
+    }
+
     /// The baseline build of the RNEA and the version the CPU
     /// runs (AVX2 where it has it) give the same bits.
     #[test]
@@ -227,10 +286,11 @@ mod tests {
 
         #[test]
         fn specialised_rnea_agrees_with_the_general_formulas_to_1e_12(
-            state in prop::collection::vec(-3.0f64..3.0, 30),
-            u in prop::collection::vec(-1.0f64..1.0, 30),
+            state in prop::collection::vec(-3.0f64..3.0, 42),
+            u in prop::collection::vec(-1.0f64..1.0, 42),
+            which in 0..2usize,
         ) {
-            let model = gait_like();
+            let model = if which == 0 { gait_like() } else { every_plan() };
             let n = model.dof();
             let (q, rest) = state.split_at(n);
             let (qd, qdd) = rest.split_at(n);
