@@ -12,7 +12,7 @@ use robowalk_core::spatial::{Force, Vec2};
 use robowalk_core::Error;
 
 use crate::convert::{
-    array, config_error, dict_struct, expect_shape, flat, run_detached, state_shape, to_py_err,
+    array, config_error, dict_struct, expect_shape, flat, run_detached, state_shape, to_py_err, StateShape,
 };
 
 /// A planar human model built from a canonical spec dict (see `robowalk.model_spec`).
@@ -157,8 +157,19 @@ pub fn states<'a>(
     qd: &'a PyReadonlyArrayDyn<'_, f64>,
     qdd: &'a PyReadonlyArrayDyn<'_, f64>,
 ) -> PyResult<States<'a>> {
-    state_shape([(q, "q"), (qd, "qd"), (qdd, "qdd")], model.dof())?;
-    States::new(model, flat(q, "q")?, flat(qd, "qd")?, flat(qdd, "qdd")?).map_err(to_py_err)
+    shaped_states(model, q, qd, qdd).map(|(s, _)| s)
+}
+
+/// [`states`] and their shape (one `(dof,)` state or a trial, [`state_shape`]).
+fn shaped_states<'a>(
+    model: &HumanModel,
+    q: &'a PyReadonlyArrayDyn<'_, f64>,
+    qd: &'a PyReadonlyArrayDyn<'_, f64>,
+    qdd: &'a PyReadonlyArrayDyn<'_, f64>,
+) -> PyResult<(States<'a>, StateShape)> {
+    let shape = state_shape([(q, "q"), (qd, "qd"), (qdd, "qdd")], model.dof())?;
+    let s = States::new(model, flat(q, "q")?, flat(qd, "qd")?, flat(qdd, "qdd")?).map_err(to_py_err)?;
+    Ok((s, shape))
 }
 
 /// An `(n, dof)` array of configurations (checked), and `n`.
@@ -326,8 +337,7 @@ impl Model {
         reactions: bool,
     ) -> PyResult<(Bound<'py, PyAny>, Option<Bound<'py, PyAny>>)> {
         let m = &self.inner;
-        let shape = state_shape([(&q, "q"), (&qd, "qd"), (&qdd, "qdd")], m.dof())?;
-        let s = states(m, &q, &qd, &qdd)?;
+        let (s, shape) = shaped_states(m, &q, &qd, &qdd)?;
         let loads = loads_of(m, loads.as_ref(), s.n)?;
         let scratch = if s.n <= FEW_STATES {
             self.scratch.try_lock().ok()

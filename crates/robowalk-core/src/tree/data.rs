@@ -265,7 +265,7 @@ struct Joint {
     accel: f64,
 }
 
-/// The families of [`Plan`], as [`node_motion`]'s and [`force_to_parent`]'s constant
+/// The families of [`Plan`], as [`node_motion`]'s and [`node_force`]'s constant
 /// parameter (with the axis `k` as the other), so that each plan and axis gets its own
 /// straight-line code.
 pub(crate) mod family {
