@@ -69,8 +69,8 @@ const C: [f64; 6] = [
 /// `(sin x, cos x)`, the same bits as [`sin_cos_slice`] gives for `x`.
 #[inline]
 pub fn sin_cos(x: f64) -> (f64, f64) {
-    let ([s], [c], [ok]) = lanes([x]);
-    if ok {
+    let ([s], [c], [covered]) = lanes([x]);
+    if covered != 0 {
         (s, c)
     } else {
         x.sin_cos()
@@ -96,8 +96,9 @@ pub fn sin_cos_slice(x: &[f64], sin: &mut [f64], cos: &mut [f64]) {
         let (s, c, covered) = lanes(x);
         sin.copy_from_slice(&s);
         cos.copy_from_slice(&c);
-        if covered != [true; WIDTH] {
-            for k in (0..WIDTH).filter(|&k| !covered[k]) {
+        // One `&` over the lanes' masks (a vector test), not a test per lane.
+        if covered.iter().fold(u64::MAX, |all, &m| all & m) == 0 {
+            for k in (0..WIDTH).filter(|&k| covered[k] == 0) {
                 (sin[k], cos[k]) = x[k].sin_cos();
             }
         }
@@ -110,10 +111,10 @@ pub const fn padded(n: usize) -> usize {
 }
 
 /// `W` lanes: `(sin x, cos x, covered)`; a lane's values are meaningless where
-/// `covered` is false (see the module documentation). Each statement is one
+/// `covered` is 0 rather than all ones (see the module documentation). Each statement is one
 /// element-wise operation over the lanes, without branches, so that it vectorizes.
 #[inline(always)]
-fn lanes<const W: usize>(x: [f64; W]) -> ([f64; W], [f64; W], [bool; W]) {
+fn lanes<const W: usize>(x: [f64; W]) -> ([f64; W], [f64; W], [u64; W]) {
     // n = round(x · 2/π), as a float and, in the low bits of `shifted`, the quadrant.
     let shifted = each::<W>(|k| x[k] * INV_PIO2 + ROUNDER);
     let n = each::<W>(|k| shifted[k] - ROUNDER);
@@ -138,8 +139,10 @@ fn lanes<const W: usize>(x: [f64; W]) -> ([f64; W], [f64; W], [bool; W]) {
     let cos = each::<W>(|k| pick(k, s[k], c[k], quadrant[k].wrapping_add(1)));
     // |y₀| ≥ 2⁻⁴⁰ |x| unless the reduction cancelled; y₀ = x exactly when n = 0.
     // (`&` and `|`, not `&&` and `||`: no branches.)
+    // (A mask rather than a `bool`: a vector compare's result as it is.)
     let covered = std::array::from_fn(|k| {
-        (x[k].abs() <= MAX_REDUCED) & ((n[k] == 0.0) | (y0[k].abs() >= x[k].abs() * CANCELLED))
+        let ok = (x[k].abs() <= MAX_REDUCED) & ((n[k] == 0.0) | (y0[k].abs() >= x[k].abs() * CANCELLED));
+        (ok as u64).wrapping_neg()
     });
     (sin, cos, covered)
 }
