@@ -254,7 +254,12 @@ pub(crate) fn sweep_with<F: FnMut(usize, &Transform, Motion, Motion) -> Option<F
         accs: &mut data.a[..n],
         fs: &mut data.f[..n],
     };
-    for (i, joint) in model.joints.iter().enumerate() {
+    // By index over the joints cut to `n`: the compiler then knows `i < n` for every
+    // buffer of the sweep (an iterator's position it does not relate to their lengths).
+    let joints = &model.joints[..n];
+    #[allow(clippy::needless_range_loop)]
+    for i in 0..n {
+        let joint = &joints[i];
         let c = joint.coordinate;
         let coordinate = (q[c], qd[c], qdd[c]);
         with_plan!(

@@ -103,7 +103,9 @@ fn rnea_body(
     // sweep); other parents accumulate in `data.f`.
     let (xups, fs, tau) = (&data.xup[..n], &mut data.f[..n], &mut data.tau[..]);
     let mut from_next = Force::ZERO;
-    for (i, joint) in model.joints.iter().enumerate().rev() {
+    let joints = &model.joints[..n];
+    for i in (0..n).rev() {
+        let joint = &joints[i];
         with_plan!(
             joint.plan,
             backward_node(i, joint.coordinate, xups, fs, tau, &mut from_next)
