@@ -10,7 +10,10 @@ use crate::spatial3::{
 /// Per-node buffers, allocated once per model and per thread.
 #[derive(Clone, Debug)]
 pub struct TreeData {
-    /// Node frame in its parent node (`X_up`).
+    /// Node frame in its parent node (`X_up`). The entries a node's plan keeps constant
+    /// (an axis rotation's row and column `k`, a rotation's zero translation, a
+    /// translation's unit axes) are the identity's, set once by [`TreeData::new`]; the
+    /// sweep stores the others ([`store_xup`]).
     pub xup: Vec<Pose>,
     /// Node frame in ground.
     pub pose: Vec<Pose>,
@@ -233,7 +236,7 @@ fn node_step<const F: u8, const K: usize, const FORCES: bool, const POSES: bool>
     parent: Option<&Pose>,
 ) -> (Motion, Motion) {
     let (xup, v, mut a, pose) = node_motion::<F, K>(node, joint, parents, parent);
-    out.xups[i] = xup;
+    store_xup::<F, K>(&mut out.xups[i], &xup);
     out.rates[i] = joint.rate;
     if POSES {
         out.ground[i] = pose;
@@ -254,6 +257,24 @@ fn node_step<const F: u8, const K: usize, const FORCES: bool, const POSES: bool>
         };
     }
     (v, a)
+}
+
+/// `X_up` of a node of [`family`] `F` about or along `e_K` into `to`, but the entries
+/// its plan keeps constant (the identity's, which `to` holds from [`TreeData::new`]).
+#[inline(always)]
+fn store_xup<const F: u8, const K: usize>(to: &mut Pose, x: &Pose) {
+    use family::*;
+    match F {
+        TURN_AXIS => {
+            // The plane of e_K: rows and columns (K + 1, K + 2) mod 3.
+            let (i, j) = ((K + 1) % 3, (K + 2) % 3);
+            let (t, r) = (&mut to.r.data.0, &x.r.data.0);
+            (t[i][i], t[i][j], t[j][i], t[j][j]) = (r[i][i], r[i][j], r[j][i], r[j][j]);
+        }
+        TURN => to.r = x.r,
+        SLIDE_AXIS | SLIDE => to.p = x.p,
+        _ => *to = *x,
+    }
 }
 
 /// A node's displacement `d = f(q)`, the sine and cosine of its rotation's angle
