@@ -157,6 +157,9 @@ fn sweep_rates<const FORCES: bool, const POSES: bool>(
     let [q, qd, qdd] = state;
     let a0 = Motion::new(Vec3::zeros(), base_acceleration);
     node_values(model, data, q);
+    // Cut to one length: one bounds check covers both reads of a coordinate.
+    let len = qd.len().min(qdd.len());
+    let (qd, qdd) = (&qd[..len], &qdd[..len]);
     // Every per-node buffer cut to the node count once (no bounds checks, no reloads of
     // the buffers' addresses after each store).
     let nodes = &model.nodes[..];
