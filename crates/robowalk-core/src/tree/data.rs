@@ -188,18 +188,25 @@ fn sweep_rates<const FORCES: bool, const POSES: bool>(
     // widths, would stall on the store. Its pose is read back (carrying it too spills
     // more than the load costs: Rajagopal's sweep, which needs the poses, is faster so).
     let mut previous = (Motion::ZERO, a0);
-    for (i, node) in nodes.iter().enumerate() {
+    // (by index: the compiler then knows `i < n` for every buffer)
+    for i in 0..n {
+        let node = &nodes[i];
         let c = node.coordinate;
         let (d, d1, d2) = (values[i], slopes[i], curvatures[i]);
         let (qd_c, qdd_c) = (qd[c], qdd[c]);
         let rate = d1 * qd_c;
         let accel = d1 * qdd_c + d2 * qd_c * qd_c;
-        let (vp, ap, pose_p) = match node.parent {
-            None => (Motion::ZERO, a0, None),
-            Some(p) if p + 1 == i => (previous.0, previous.1, Some(out.ground[p])),
-            Some(p) => (out.vs[p], out.accs[p], Some(out.ground[p])),
+        let (vp, ap) = match node.parent {
+            None => (Motion::ZERO, a0),
+            Some(p) if p + 1 == i => previous,
+            Some(p) => (out.vs[p], out.accs[p]),
         };
-        let parent = if POSES { pose_p } else { None };
+        // (read only when used: a bounds check is not dropped with an unused value)
+        let parent = if POSES {
+            node.parent.map(|p| out.ground[p])
+        } else {
+            None
+        };
         let joint = Joint {
             d,
             sin_cos: (sines[i], cosines[i]),
@@ -458,10 +465,14 @@ pub(crate) fn node_force<const F: u8, const K: usize>(s: &Vec3, x: &Pose, f: &Fo
 }
 
 /// Each node's `(f(q), f′(q), f″(q))` into `value`, `slope`, `curvature`, and the sine
-/// and cosine of each rotation's angle (`±d` about a coordinate axis, else `d`), all
-/// rotations at once.
+/// and cosine of each rotation's angle (`turn · d`: `±d` about a coordinate axis, else
+/// `d`), all rotations at once.
+///
+/// A function of its own (one per target, [`crate::dispatch::multiversion`]): inlined
+/// into the sweep, its loop shared the registers of the sweep's loop and kept its
+/// buffers' addresses on the stack.
 #[inline(always)]
-fn node_values(model: &TreeModel, data: &mut TreeData, q: &[f64]) {
+fn node_values_body(model: &TreeModel, data: &mut TreeData, q: &[f64]) {
     let n = model.nodes.len();
     let (values, slopes, curvatures, angles) = (
         &mut data.value[..n],
@@ -469,17 +480,20 @@ fn node_values(model: &TreeModel, data: &mut TreeData, q: &[f64]) {
         &mut data.curvature[..n],
         &mut data.angle[..n],
     );
-    for (i, node) in model.nodes.iter().enumerate() {
+    for i in 0..n {
+        let node = &model.nodes[i];
         let (d, d1, d2) = node.function.eval_inline(q[node.coordinate]);
         (values[i], slopes[i], curvatures[i]) = (d, d1, d2);
-        angles[i] = match (node.kind, node.aligned) {
-            // Rot(±e_k, d) = Rot(e_k, ±d).
-            (AxisKind::Rotation, Some(k)) => node.axis[k] * d,
-            (AxisKind::Rotation, None) => d,
-            (AxisKind::Translation, _) => 0.0,
-        };
+        // (`1 · d = d` exactly; a translation's value is not read)
+        angles[i] = node.turn * d;
     }
     crate::trig::sin_cos_slice(&data.angle, &mut data.sin, &mut data.cos);
+}
+
+crate::dispatch::multiversion! {
+    targets = ["avx2"];
+    /// [`node_values_body`], compiled for each target.
+    fn node_values(model: &TreeModel, data: &mut TreeData, q: &[f64]) = node_values_body, baseline node_values_baseline;
 }
 
 /// The joint's own terms of `v = X v_p + S ḋ`, `a = X a_p + S d̈ + v ×ₘ S ḋ` for a unit

@@ -137,6 +137,9 @@ pub struct Node {
     pub aligned: Option<usize>,
     /// What the sweeps compute for this node (its kind, shape and axis in one value).
     pub plan: Plan,
+    /// The rotation's angle per unit `d`: `±1` about `±e_k` (`Rot(±e_k, d) = Rot(e_k,
+    /// ±d)`), 1 about an oblique axis; 0 for a translation (which has no angle).
+    pub turn: f64,
 }
 
 /// A node's kind, the shape of its pose and whether its axis is a coordinate axis `±e_k`,
@@ -336,9 +339,15 @@ impl TreeModel {
                     AxisKind::Rotation => coordinate_axis(&axis),
                     AxisKind::Translation => None,
                 };
+                let turn = match (a.kind, aligned) {
+                    (AxisKind::Rotation, Some(k)) => axis[k],
+                    (AxisKind::Rotation, None) => 1.0,
+                    (AxisKind::Translation, _) => 0.0,
+                };
                 nodes.push(Node {
                     parent: base,
                     aligned,
+                    turn,
                     plan: Plan::new(a.kind, &axis, identity),
                     tree: pending,
                     kind: a.kind,
