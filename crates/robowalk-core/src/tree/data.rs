@@ -39,8 +39,8 @@ pub struct TreeData {
     /// `dof` zeros (zero speeds and accelerations for the CRBA's sweep, no allocation).
     pub zeros: Vec<f64>,
     /// Scratch of the sweep, per node: `d = f(q)` and `f″(q)`, the rotation angle
-    /// (zero for a translation), and its sine and cosine, computed together
-    /// ([`crate::trig::sin_cos_slice`]).
+    /// (`0 · d` for a translation, whose sine and cosine are not read), and its sine
+    /// and cosine, computed together ([`crate::trig::sin_cos_slice`]).
     value: Vec<f64>,
     curvature: Vec<f64>,
     angle: Vec<f64>,
