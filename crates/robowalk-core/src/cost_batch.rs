@@ -73,22 +73,23 @@ fn lane_geometry(pre: &Precompute, designs: &[Design]) -> (LaneGeometry<F8>, Lan
     (lanes, LaneLengths::new(l, r), std::array::from_fn(|i| g[i].ll1))
 }
 
-/// One leg's kinematics per lane, its reach shortfall, and where it reaches.
+/// One leg's kinematics per lane and where it reaches.
 struct LegLanes {
     kin: LaneKinematics<F8>,
-    shortfall: F8,
     reaches: M8,
 }
 
-/// `robot::leg_kinematics` on lanes, reach included: a lane reaches unless its
-/// shortfall is `> 0` or `P = 0`.
+/// `robot::leg_kinematics` on lanes, reach included: a lane reaches unless
+/// `P > L + r`, `P < |L − r|` or `P = 0`. That is where its
+/// [`shortfall`](LaneLengths::shortfall) is `> 0` or `P = 0` (for `P < |L − r|`,
+/// `|L − r| − P > 0`: a difference of two unequal doubles is never 0), tested without
+/// computing the shortfall, which only the samples that some lane misses need.
 #[inline(always)]
 fn leg_lanes(len: &LaneLengths<F8>, chord: &Chord) -> LegLanes {
-    let shortfall = len.shortfall(F8::splat(chord.p));
+    let p = F8::splat(chord.p);
     LegLanes {
         kin: lane_kinematics(len, chord),
-        shortfall,
-        reaches: !shortfall.gt(F8::splat(0.0)) & M8::splat(chord.p != 0.0),
+        reaches: !(p.gt(len.sum) | p.lt(len.diff)) & M8::splat(chord.p != 0.0),
     }
 }
 
@@ -270,8 +271,9 @@ fn kernel(
         let ok = kl.reaches & kr.reaches;
         // Where a leg cannot reach, only the reach shortfall counts.
         if c.reach && (!ok).any() {
-            let v =
-                (kl.shortfall + kr.shortfall).max(F8::splat(f64::MIN_POSITIVE)) / F8::splat(c.reach_scale);
+            let sl = len.shortfall(F8::splat(ctx.chords[LEFT].p));
+            let sr = len.shortfall(F8::splat(ctx.chords[RIGHT].p));
+            let v = (sl + sr).max(F8::splat(f64::MIN_POSITIVE)) / F8::splat(c.reach_scale);
             LaneTerms::add(&mut t.violation, !ok, v);
         }
         if !ok.any() {

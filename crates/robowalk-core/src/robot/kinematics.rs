@@ -129,9 +129,8 @@ pub struct LaneKinematics<T> {
     pub e1: V2<T>,
     /// Unit vector K→E.
     pub e2: V2<T>,
-    /// `sin θ₂`, `cos θ₂`.
-    pub sin_theta2: T,
-    /// See `sin_theta2`.
+    /// `cos θ₂` (`sin θ₂` is left to [`leg_kinematics`]: the batched cost never reads
+    /// it).
     pub cos_theta2: T,
     /// `θ̇₁`, `θ̇₁ + θ̇₂` (rad/s).
     pub w1: T,
@@ -147,13 +146,14 @@ pub struct LaneKinematics<T> {
     pub lk: T,
 }
 
-impl From<LaneKinematics<f64>> for LegKinematics {
+impl LegKinematics {
+    /// One lane's kinematics with its `sin θ₂`.
     #[inline(always)]
-    fn from(k: LaneKinematics<f64>) -> LegKinematics {
+    fn from_lane(k: LaneKinematics<f64>, sin_theta2: f64) -> LegKinematics {
         LegKinematics {
             e1: k.e1.vec2(),
             e2: k.e2.vec2(),
-            sin_theta2: k.sin_theta2,
+            sin_theta2,
             cos_theta2: k.cos_theta2,
             w1: k.w1,
             w12: k.w12,
@@ -171,7 +171,6 @@ impl From<&LegKinematics> for LaneKinematics<f64> {
         LaneKinematics {
             e1: k.e1.into(),
             e2: k.e2.into(),
-            sin_theta2: k.sin_theta2,
             cos_theta2: k.cos_theta2,
             w1: k.w1,
             w12: k.w12,
@@ -256,9 +255,7 @@ pub fn lane_kinematics<T: Real>(len: &LaneLengths<T>, chord: &Chord) -> LaneKine
     let (l, r) = (len.l, len.r);
     let (p, inv_p) = (s(chord.p), s(chord.inv_p));
     let (d, w) = (V2::<T>::splat(chord.d), V2::<T>::splat(chord.w));
-    // `(x · 0.5) · (1/P)` is `x · (0.5 · (1/P))` bit for bit: halving is exact.
-    let a = (len.l2_minus_r2 + s(chord.p2)) * s(chord.half_inv_p);
-    let h = (len.l2 - a * a).max(s(0.0)).sqrt();
+    let (a, h) = knee_offsets(len, chord);
     let e1 = (d.scale(a) + d.perp().scale(h)).scale(inv_p * len.inv_l);
     let e2 = (d - e1.scale(l)).scale(len.inv_r);
     let hp = h * p;
@@ -271,7 +268,6 @@ pub fn lane_kinematics<T: Real>(len: &LaneLengths<T>, chord: &Chord) -> LaneKine
     LaneKinematics {
         e1,
         e2,
-        sin_theta2: -hp * len.lr_inv,
         cos_theta2: (a * p - len.l2) * len.lr_inv,
         w1,
         w12,
@@ -282,14 +278,27 @@ pub fn lane_kinematics<T: Real>(len: &LaneLengths<T>, chord: &Chord) -> LaneKine
     }
 }
 
+/// The knee's coordinates along the chord and off it, `a = (L² − r² + P²)/(2P)` and
+/// `h = √(L² − a²)` (per lane; `h = 0` where the circles miss).
+#[inline(always)]
+fn knee_offsets<T: Real>(len: &LaneLengths<T>, chord: &Chord) -> (T, T) {
+    let s = T::splat;
+    // `(x · 0.5) · (1/P)` is `x · (0.5 · (1/P))` bit for bit: halving is exact.
+    let a = (len.l2_minus_r2 + s(chord.p2)) * s(chord.half_inv_p);
+    (a, (len.l2 - a * a).max(s(0.0)).sqrt())
+}
+
 /// Inverse kinematics and rates of a leg of lengths `l`, `r` over `chord`; `None` when
-/// E is out of reach: [`lane_kinematics`] on one lane.
+/// E is out of reach: [`lane_kinematics`] on one lane, with `sin θ₂ = −hP/(L r)`.
 #[inline(always)]
 pub fn leg_kinematics(l: f64, r: f64, chord: &Chord) -> Option<LegKinematics> {
     if reach_shortfall(l, r, chord.p) > 0.0 || chord.p == 0.0 {
         return None;
     }
-    Some(lane_kinematics(&LaneLengths::new(l, r), chord).into())
+    let len = LaneLengths::new(l, r);
+    let (_, h) = knee_offsets(&len, chord);
+    let sin_theta2 = -(h * chord.p) * len.lr_inv;
+    Some(LegKinematics::from_lane(lane_kinematics(&len, chord), sin_theta2))
 }
 
 /// [`leg_kinematics`] between two points.
