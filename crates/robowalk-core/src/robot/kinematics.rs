@@ -129,13 +129,11 @@ pub struct LaneKinematics<T> {
     pub e1: V2<T>,
     /// Unit vector K→E.
     pub e2: V2<T>,
-    /// `cos θ₂` (`sin θ₂` is left to [`leg_kinematics`]: the batched cost never reads
-    /// it).
+    /// `cos θ₂` (`sin θ₂` and `θ̇₁ + θ̇₂` are left to [`leg_kinematics`]: neither the
+    /// dynamics nor the batched cost reads them).
     pub cos_theta2: T,
-    /// `θ̇₁`, `θ̇₁ + θ̇₂` (rad/s).
+    /// `θ̇₁` (rad/s).
     pub w1: T,
-    /// See `w1`.
-    pub w12: T,
     /// `θ̈₁`, `θ̈₁ + θ̈₂` (rad/s²).
     pub a1: T,
     /// See `a1`.
@@ -147,16 +145,16 @@ pub struct LaneKinematics<T> {
 }
 
 impl LegKinematics {
-    /// One lane's kinematics with its `sin θ₂`.
+    /// One lane's kinematics with its `sin θ₂` and `θ̇₁ + θ̇₂`.
     #[inline(always)]
-    fn from_lane(k: LaneKinematics<f64>, sin_theta2: f64) -> LegKinematics {
+    fn from_lane(k: LaneKinematics<f64>, sin_theta2: f64, w12: f64) -> LegKinematics {
         LegKinematics {
             e1: k.e1.vec2(),
             e2: k.e2.vec2(),
             sin_theta2,
             cos_theta2: k.cos_theta2,
             w1: k.w1,
-            w12: k.w12,
+            w12,
             a1: k.a1,
             a12: k.a12,
             rk: k.rk,
@@ -173,7 +171,6 @@ impl From<&LegKinematics> for LaneKinematics<f64> {
             e2: k.e2.into(),
             cos_theta2: k.cos_theta2,
             w1: k.w1,
-            w12: k.w12,
             a1: k.a1,
             a12: k.a12,
             rk: k.rk,
@@ -270,7 +267,6 @@ pub fn lane_kinematics<T: Real>(len: &LaneLengths<T>, chord: &Chord) -> LaneKine
         e2,
         cos_theta2: (a * p - len.l2) * len.lr_inv,
         w1,
-        w12,
         a1: rk * z.dot(e2),
         a12: lk * z.dot(e1),
         rk,
@@ -289,7 +285,8 @@ fn knee_offsets<T: Real>(len: &LaneLengths<T>, chord: &Chord) -> (T, T) {
 }
 
 /// Inverse kinematics and rates of a leg of lengths `l`, `r` over `chord`; `None` when
-/// E is out of reach: [`lane_kinematics`] on one lane, with `sin θ₂ = −hP/(L r)`.
+/// E is out of reach: [`lane_kinematics`] on one lane, with `sin θ₂ = −hP/(L r)` and
+/// `θ̇₁₂ = L k (w·e₁)` computed as there.
 #[inline(always)]
 pub fn leg_kinematics(l: f64, r: f64, chord: &Chord) -> Option<LegKinematics> {
     if reach_shortfall(l, r, chord.p) > 0.0 || chord.p == 0.0 {
@@ -298,7 +295,9 @@ pub fn leg_kinematics(l: f64, r: f64, chord: &Chord) -> Option<LegKinematics> {
     let len = LaneLengths::new(l, r);
     let (_, h) = knee_offsets(&len, chord);
     let sin_theta2 = -(h * chord.p) * len.lr_inv;
-    Some(LegKinematics::from_lane(lane_kinematics(&len, chord), sin_theta2))
+    let k = lane_kinematics(&len, chord);
+    let w12 = k.lk * V2::<f64>::splat(chord.w).dot(k.e1);
+    Some(LegKinematics::from_lane(k, sin_theta2, w12))
 }
 
 /// [`leg_kinematics`] between two points.
