@@ -106,6 +106,19 @@ pub trait BatchObjective: Sync {
             *slot = self.evaluate(x);
         }
     }
+
+    /// Whether [`Swarm::step`] should score the particles in the order of their
+    /// [`BatchObjective::batch_key`]s (default: no, in their own order).
+    fn batches_by_key(&self) -> bool {
+        false
+    }
+
+    /// A key that puts design vectors (design units) that cost the objective the same
+    /// work next to each other, so that [`BatchObjective::evaluate_rows`] gets them in
+    /// one batch. It only regroups the calls, so no score may depend on it.
+    fn batch_key(&self, _x: &[f64]) -> f64 {
+        0.0
+    }
 }
 
 impl<F, S> BatchObjective for F
@@ -452,6 +465,8 @@ pub struct Swarm<S> {
     evals: Vec<S>,
     /// One generator per particle: stream `i` of the seed.
     rngs: Vec<ChaCha8Rng>,
+    /// [`Swarm::step`]'s buffers when the objective has a [`BatchObjective::batch_key`].
+    grouped: Grouped<S>,
     /// Objective evaluations so far.
     pub evaluations: usize,
 }
@@ -501,6 +516,12 @@ impl<S: Fitness> Swarm<S> {
             gbest: S::WORST,
             evals: vec![S::WORST; n],
             rngs,
+            grouped: Grouped {
+                order: Vec::new(),
+                rows: Vec::new(),
+                sorted: Vec::new(),
+                evals: Vec::new(),
+            },
             evaluations: 0,
         })
     }
@@ -574,6 +595,9 @@ impl<S: Fitness> Swarm<S> {
     /// Moves every particle once (the PSO update rule), evaluates it and updates its
     /// personal best, all in parallel; then the bests.
     pub fn step<F: BatchObjective<Score = S> + ?Sized>(&mut self, f: &F) {
+        if f.batches_by_key() {
+            return self.step_grouped(f);
+        }
         let (s, dim) = (self.settings, self.dim);
         let bounds = &self.bounds;
         let width = dim * CHUNK;
@@ -597,6 +621,35 @@ impl<S: Fitness> Swarm<S> {
                 evaluate_chunk(bounds, x, dim, f, evals);
                 update_personal_bests(x, dim, evals, pbest_x, pbest);
             });
+        self.evaluations += s.particles;
+        self.update_global_best();
+    }
+
+    /// [`Swarm::step`] for an objective that [batches by key](BatchObjective::batches_by_key):
+    /// every particle moves (in parallel), then they are scored in batches of [`CHUNK`]
+    /// in the order of their keys (in parallel), then the personal bests are updated.
+    /// The same moves, scores and bests as the fused step (each score depends on its
+    /// design only).
+    fn step_grouped<F: BatchObjective<Score = S> + ?Sized>(&mut self, f: &F) {
+        let (s, dim, width) = (self.settings, self.dim, self.dim * CHUNK);
+        self.x
+            .par_chunks_mut(width)
+            .zip(self.v.par_chunks_mut(width))
+            .zip(self.pbest_x.par_chunks(width))
+            .zip(self.rngs.par_chunks_mut(CHUNK))
+            .zip(self.guide_x.par_chunks(width))
+            .for_each(|((((x, v), pbest_x), rngs), guide)| {
+                let particles = x
+                    .chunks_exact_mut(dim)
+                    .zip(v.chunks_exact_mut(dim))
+                    .zip(pbest_x.chunks_exact(dim))
+                    .zip(guide.chunks_exact(dim));
+                for ((((xi, vi), pi), gi), r) in particles.zip(rngs.iter_mut()) {
+                    move_particle(&s, xi, vi, pi, gi, r);
+                }
+            });
+        self.grouped.score(&self.bounds, &self.x, dim, f, &mut self.evals);
+        update_personal_bests(&self.x, dim, &self.evals, &mut self.pbest_x, &mut self.pbest);
         self.evaluations += s.particles;
         self.update_global_best();
     }
@@ -697,6 +750,55 @@ fn move_particle(
         } else {
             (pos.clamp(0.0, 1.0), 0.0)
         };
+    }
+}
+
+/// The buffers of a grouped step: each particle's key and index in key order, the
+/// particles' rows (design units) in their order and in key order, and the scores in
+/// key order.
+#[derive(Clone, Debug)]
+struct Grouped<S> {
+    order: Vec<(f64, usize)>,
+    rows: Vec<f64>,
+    sorted: Vec<f64>,
+    evals: Vec<S>,
+}
+
+impl<S: Fitness> Grouped<S> {
+    /// Scores the normalized rows `z` into `out`, in batches of the rows in key order.
+    fn score<F: BatchObjective<Score = S> + ?Sized>(
+        &mut self,
+        bounds: &Bounds,
+        z: &[f64],
+        dim: usize,
+        f: &F,
+        out: &mut [S],
+    ) {
+        let n = out.len();
+        self.rows.resize(n * dim, 0.0);
+        self.sorted.resize(n * dim, 0.0);
+        self.evals.resize(n, S::WORST);
+        self.order.clear();
+        for (i, (zi, row)) in z
+            .chunks_exact(dim)
+            .zip(self.rows.chunks_exact_mut(dim))
+            .enumerate()
+        {
+            bounds.denormalize(zi, row);
+            self.order.push((f.batch_key(row), i));
+        }
+        self.order
+            .sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        for (row, &(_, i)) in self.sorted.chunks_exact_mut(dim).zip(&self.order) {
+            row.copy_from_slice(&self.rows[i * dim..(i + 1) * dim]);
+        }
+        self.sorted
+            .par_chunks(dim * CHUNK)
+            .zip(self.evals.par_chunks_mut(CHUNK))
+            .for_each(|(rows, evals)| f.evaluate_rows(rows, dim, evals));
+        for (k, &(_, i)) in self.order.iter().enumerate() {
+            out[i] = self.evals[k];
+        }
     }
 }
 
@@ -1172,6 +1274,55 @@ mod tests {
         assert!(a == b, "results differ between 1 and 2 threads");
         let c = run(&f, -5.12, 5.12, 4, 43, 60);
         assert_ne!(a.x, c.x, "another seed gives another swarm");
+    }
+
+    /// An objective that batches by a key (`x₀`): the grouped step.
+    struct Keyed<F>(F);
+
+    impl<F: Fn(&[f64]) -> Score + Sync> BatchObjective for Keyed<F> {
+        type Score = Score;
+
+        fn evaluate(&self, x: &[f64]) -> Score {
+            (self.0)(x)
+        }
+
+        fn batches_by_key(&self) -> bool {
+            true
+        }
+
+        fn batch_key(&self, x: &[f64]) -> f64 {
+            x[0]
+        }
+    }
+
+    #[test]
+    fn scoring_in_key_order_changes_nothing() {
+        let bounds = Bounds::new(vec![-5.12; 4], vec![5.12; 4]).unwrap();
+        let settings = PsoSettings {
+            particles: 203,
+            iterations: 40,
+            seed: 5,
+            swarms: 3,
+            ..PsoSettings::default()
+        };
+        let on = |threads: usize, keyed: bool| {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            let b = bounds.clone();
+            let mut out = pool
+                .install(|| match keyed {
+                    true => minimize(&Keyed(constrained_rastrigin), b, settings, &mut |_| true),
+                    false => minimize(&constrained_rastrigin, b, settings, &mut |_| true),
+                })
+                .unwrap();
+            out.wall_time = 0.0;
+            out
+        };
+        let plain = on(1, false);
+        assert!(on(1, true) == plain, "key order changed the run");
+        assert!(on(2, true) == plain, "key order on 2 threads changed the run");
     }
 
     #[test]

@@ -138,6 +138,17 @@ impl BatchObjective for DesignObjective<'_> {
             }
         }
     }
+
+    /// Yes: the batched cost skips a sample where no lane reaches (docs/model.md §9),
+    /// and designs of a similar reach miss the same samples.
+    fn batches_by_key(&self) -> bool {
+        true
+    }
+
+    /// `L + r`, the reach.
+    fn batch_key(&self, x: &[f64]) -> f64 {
+        x[0] + x[1]
+    }
 }
 
 /// The objective of `spec` over `window`.
