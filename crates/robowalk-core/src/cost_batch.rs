@@ -279,7 +279,9 @@ fn kernel(
         if !ok.any() {
             continue;
         }
-        if c.theta2 {
+        // One test of both legs first, the loop over the legs only where a lane is over.
+        let bent = kl.kin.cos_theta2.gt(cos_theta2_min) | kr.kin.cos_theta2.gt(cos_theta2_min);
+        if c.theta2 && (ok & bent).any() {
             t.theta2([&kl, &kr], ok, c, cos_theta2_min);
         }
         let (fl, fr) = solve_legs(&g, (&kl, &kr), ctx, pre.gravity, target);
