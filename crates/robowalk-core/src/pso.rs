@@ -758,7 +758,7 @@ fn move_particle(
 /// key order.
 #[derive(Clone, Debug)]
 struct Grouped<S> {
-    order: Vec<(f64, usize)>,
+    order: Vec<(u64, usize)>,
     rows: Vec<f64>,
     sorted: Vec<f64>,
     evals: Vec<S>,
@@ -785,10 +785,9 @@ impl<S: Fitness> Grouped<S> {
             .enumerate()
         {
             bounds.denormalize(zi, row);
-            self.order.push((f.batch_key(row), i));
+            self.order.push((total_order_bits(f.batch_key(row)), i));
         }
-        self.order
-            .sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        self.order.sort_unstable();
         for (row, &(_, i)) in self.sorted.chunks_exact_mut(dim).zip(&self.order) {
             row.copy_from_slice(&self.rows[i * dim..(i + 1) * dim]);
         }
@@ -799,6 +798,17 @@ impl<S: Fitness> Grouped<S> {
         for (k, &(_, i)) in self.order.iter().enumerate() {
             out[i] = self.evals[k];
         }
+    }
+}
+
+/// The bits of `x` as an integer in the order of [`f64::total_cmp`] (a cheaper sort key).
+#[inline]
+fn total_order_bits(x: f64) -> u64 {
+    let b = x.to_bits();
+    if b >> 63 == 1 {
+        !b
+    } else {
+        b | 1 << 63
     }
 }
 
