@@ -526,9 +526,16 @@ impl<S: Fitness> Swarm<S> {
         })
     }
 
-    /// Evaluates every particle's position in parallel and updates the bests.
+    /// Evaluates every particle's position in parallel and updates the bests (in key
+    /// order for an objective that [batches by key](BatchObjective::batches_by_key)).
     pub fn evaluate<F: BatchObjective<Score = S> + ?Sized>(&mut self, f: &F) {
         let (dim, bounds, width) = (self.dim, &self.bounds, self.dim * CHUNK);
+        if f.batches_by_key() {
+            self.grouped.score(bounds, &self.x, dim, f, &mut self.evals);
+            update_personal_bests(&self.x, dim, &self.evals, &mut self.pbest_x, &mut self.pbest);
+            self.evaluations += self.settings.particles;
+            return self.update_global_best();
+        }
         self.x
             .par_chunks(width)
             .zip(self.evals.par_chunks_mut(CHUNK))
