@@ -79,18 +79,24 @@ struct LegLanes {
     reaches: M8,
 }
 
-/// `robot::leg_kinematics` on lanes, reach included: a lane reaches unless
-/// `P > L + r`, `P < |L − r|` or `P = 0`. That is where its
-/// [`shortfall`](LaneLengths::shortfall) is `> 0` or `P = 0` (for `P < |L − r|`,
-/// `|L − r| − P > 0`: a difference of two unequal doubles is never 0), tested without
-/// computing the shortfall, which only the samples that some lane misses need.
+/// `robot::leg_kinematics` on lanes, reach included ([`reaches`]).
 #[inline(always)]
 fn leg_lanes(len: &LaneLengths<F8>, chord: &Chord) -> LegLanes {
-    let p = F8::splat(chord.p);
     LegLanes {
         kin: lane_kinematics(len, chord),
-        reaches: !(p.gt(len.sum) | p.lt(len.diff)) & M8::splat(chord.p != 0.0),
+        reaches: reaches(len, chord),
     }
+}
+
+/// Where a leg of lengths `len` (per lane) reaches over `chord`: unless `P > L + r`,
+/// `P < |L − r|` or `P = 0`. That is where its [`shortfall`](LaneLengths::shortfall) is
+/// not `> 0` and `P ≠ 0` (for `P < |L − r|`, `|L − r| − P > 0`: a difference of two
+/// unequal doubles is never 0), tested without computing the shortfall, which only the
+/// samples that some lane misses need.
+#[inline(always)]
+fn reaches(len: &LaneLengths<F8>, chord: &Chord) -> M8 {
+    let p = F8::splat(chord.p);
+    !(p.gt(len.sum) | p.lt(len.diff)) & M8::splat(chord.p != 0.0)
 }
 
 /// `robot::leg_forces` of leg `leg` at sample `ctx`; `target` = `Some(seat support)`
@@ -266,6 +272,17 @@ fn kernel(
     let with_knees = spec.objective == Objective::HumanInTheLoop && spec.weights.knee != 0.0;
     let target = pre.support_target();
     for ctx in window {
+        // A sample no lane reaches adds only its reach shortfalls (as below, where every
+        // lane is `!ok`), before any kinematics.
+        if !(reaches(&len, &ctx.chords[LEFT]) & reaches(&len, &ctx.chords[RIGHT])).any() {
+            if c.reach {
+                let sl = len.shortfall(F8::splat(ctx.chords[LEFT].p));
+                let sr = len.shortfall(F8::splat(ctx.chords[RIGHT].p));
+                let v = (sl + sr).max(F8::splat(f64::MIN_POSITIVE)) / F8::splat(c.reach_scale);
+                t.violation = t.violation + v;
+            }
+            continue;
+        }
         let kl = leg_lanes(&len, &ctx.chords[LEFT]);
         let kr = leg_lanes(&len, &ctx.chords[RIGHT]);
         let ok = kl.reaches & kr.reaches;
