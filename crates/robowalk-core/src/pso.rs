@@ -517,9 +517,8 @@ impl<S: Fitness> Swarm<S> {
             evals: vec![S::WORST; n],
             rngs,
             grouped: Grouped {
-                order: Vec::new(),
                 rows: Vec::new(),
-                sorted: Vec::new(),
+                order: Vec::new(),
                 evals: Vec::new(),
             },
             evaluations: 0,
@@ -531,7 +530,14 @@ impl<S: Fitness> Swarm<S> {
     pub fn evaluate<F: BatchObjective<Score = S> + ?Sized>(&mut self, f: &F) {
         let (dim, bounds, width) = (self.dim, &self.bounds, self.dim * CHUNK);
         if f.batches_by_key() {
-            self.grouped.score(bounds, &self.x, dim, f, &mut self.evals);
+            let (rows, keys) = self.grouped.buffers(self.settings.particles, dim);
+            self.x
+                .par_chunks(width)
+                .zip(rows.par_chunks_mut(width))
+                .zip(keys.par_chunks_mut(CHUNK))
+                .enumerate()
+                .for_each(|(c, ((x, rows), keys))| key_rows(bounds, f, x, dim, c * CHUNK, rows, keys));
+            self.grouped.score(f, dim, &mut self.evals);
             update_personal_bests(&self.x, dim, &self.evals, &mut self.pbest_x, &mut self.pbest);
             self.evaluations += self.settings.particles;
             return self.update_global_best();
@@ -633,19 +639,24 @@ impl<S: Fitness> Swarm<S> {
     }
 
     /// [`Swarm::step`] for an objective that [batches by key](BatchObjective::batches_by_key):
-    /// every particle moves (in parallel), then they are scored in batches of [`CHUNK`]
-    /// in the order of their keys (in parallel), then the personal bests are updated.
-    /// The same moves, scores and bests as the fused step (each score depends on its
-    /// design only).
+    /// every particle moves and gets its key (in parallel), the keys are sorted, the
+    /// particles are scored in batches of [`CHUNK`] in key order (in parallel), then the
+    /// personal bests are updated. The same moves, scores and bests as the fused step
+    /// (each score depends on its design only).
     fn step_grouped<F: BatchObjective<Score = S> + ?Sized>(&mut self, f: &F) {
         let (s, dim, width) = (self.settings, self.dim, self.dim * CHUNK);
+        let bounds = &self.bounds;
+        let (rows, keys) = self.grouped.buffers(s.particles, dim);
         self.x
             .par_chunks_mut(width)
             .zip(self.v.par_chunks_mut(width))
             .zip(self.pbest_x.par_chunks(width))
             .zip(self.rngs.par_chunks_mut(CHUNK))
             .zip(self.guide_x.par_chunks(width))
-            .for_each(|((((x, v), pbest_x), rngs), guide)| {
+            .zip(rows.par_chunks_mut(width))
+            .zip(keys.par_chunks_mut(CHUNK))
+            .enumerate()
+            .for_each(|(c, ((((((x, v), pbest_x), rngs), guide), rows), keys))| {
                 let particles = x
                     .chunks_exact_mut(dim)
                     .zip(v.chunks_exact_mut(dim))
@@ -654,8 +665,9 @@ impl<S: Fitness> Swarm<S> {
                 for ((((xi, vi), pi), gi), r) in particles.zip(rngs.iter_mut()) {
                     move_particle(&s, xi, vi, pi, gi, r);
                 }
+                key_rows(bounds, f, x, dim, c * CHUNK, rows, keys);
             });
-        self.grouped.score(&self.bounds, &self.x, dim, f, &mut self.evals);
+        self.grouped.score(f, dim, &mut self.evals);
         update_personal_bests(&self.x, dim, &self.evals, &mut self.pbest_x, &mut self.pbest);
         self.evaluations += s.particles;
         self.update_global_best();
@@ -760,51 +772,62 @@ fn move_particle(
     }
 }
 
-/// The buffers of a grouped step: each particle's key and index in key order, the
-/// particles' rows (design units) in their order and in key order, and the scores in
-/// key order.
+/// The buffers of a grouped step: the particles' rows (design units) in their order,
+/// each particle's key and index (sorted into key order), and the scores in key order.
 #[derive(Clone, Debug)]
 struct Grouped<S> {
-    order: Vec<(u64, usize)>,
     rows: Vec<f64>,
-    sorted: Vec<f64>,
+    order: Vec<(u64, usize)>,
     evals: Vec<S>,
 }
 
 impl<S: Fitness> Grouped<S> {
-    /// Scores the normalized rows `z` into `out`, in batches of the rows in key order.
-    fn score<F: BatchObjective<Score = S> + ?Sized>(
-        &mut self,
-        bounds: &Bounds,
-        z: &[f64],
-        dim: usize,
-        f: &F,
-        out: &mut [S],
-    ) {
-        let n = out.len();
+    /// The rows and keys, sized for `n` particles of `dim` values, to be filled by
+    /// [`key_rows`] (in parallel).
+    fn buffers(&mut self, n: usize, dim: usize) -> (&mut [f64], &mut [(u64, usize)]) {
         self.rows.resize(n * dim, 0.0);
-        self.sorted.resize(n * dim, 0.0);
+        self.order.resize(n, (0, 0));
         self.evals.resize(n, S::WORST);
-        self.order.clear();
-        for (i, (zi, row)) in z
-            .chunks_exact(dim)
-            .zip(self.rows.chunks_exact_mut(dim))
-            .enumerate()
-        {
-            bounds.denormalize(zi, row);
-            self.order.push((total_order_bits(f.batch_key(row)), i));
-        }
+        (&mut self.rows, &mut self.order)
+    }
+
+    /// Scores the rows into `out` (particle order), in batches of [`CHUNK`] taken in key
+    /// order: the keys are sorted (the one serial part), each batch gathers its rows
+    /// and is scored in parallel, and the scores go back to their particles.
+    fn score<F: BatchObjective<Score = S> + ?Sized>(&mut self, f: &F, dim: usize, out: &mut [S]) {
         self.order.sort_unstable();
-        for (row, &(_, i)) in self.sorted.chunks_exact_mut(dim).zip(&self.order) {
-            row.copy_from_slice(&self.rows[i * dim..(i + 1) * dim]);
-        }
-        self.sorted
-            .par_chunks(dim * CHUNK)
+        let rows = &self.rows;
+        self.order
+            .par_chunks(CHUNK)
             .zip(self.evals.par_chunks_mut(CHUNK))
-            .for_each(|(rows, evals)| f.evaluate_rows(rows, dim, evals));
-        for (k, &(_, i)) in self.order.iter().enumerate() {
-            out[i] = self.evals[k];
+            .for_each(|(batch, scores)| {
+                let mut x = [0.0; MAX_DIM * CHUNK];
+                for (xi, &(_, i)) in x.chunks_exact_mut(dim).zip(batch) {
+                    xi.copy_from_slice(&rows[i * dim..(i + 1) * dim]);
+                }
+                f.evaluate_rows(&x[..batch.len() * dim], dim, scores);
+            });
+        for (score, &(_, i)) in self.evals.iter().zip(&self.order) {
+            out[i] = *score;
         }
+    }
+}
+
+/// The design rows of the normalized rows `z` (particles `first`, `first + 1`, …) and
+/// their keys with their particle indices.
+fn key_rows<F: BatchObjective + ?Sized>(
+    bounds: &Bounds,
+    f: &F,
+    z: &[f64],
+    dim: usize,
+    first: usize,
+    rows: &mut [f64],
+    keys: &mut [(u64, usize)],
+) {
+    let particles = z.chunks_exact(dim).zip(rows.chunks_exact_mut(dim));
+    for (k, ((zi, row), key)) in particles.zip(keys.iter_mut()).enumerate() {
+        bounds.denormalize(zi, row);
+        *key = (total_order_bits(f.batch_key(row)), first + k);
     }
 }
 
