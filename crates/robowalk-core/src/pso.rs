@@ -623,14 +623,7 @@ impl<S: Fitness> Swarm<S> {
             .zip(self.rngs.par_chunks_mut(CHUNK))
             .zip(self.guide_x.par_chunks(width))
             .for_each(|((((((x, v), pbest_x), pbest), evals), rngs), guide)| {
-                let particles = x
-                    .chunks_exact_mut(dim)
-                    .zip(v.chunks_exact_mut(dim))
-                    .zip(pbest_x.chunks_exact(dim))
-                    .zip(guide.chunks_exact(dim));
-                for ((((xi, vi), pi), gi), r) in particles.zip(rngs.iter_mut()) {
-                    move_particle(&s, xi, vi, pi, gi, r);
-                }
+                move_chunk(&s, dim, (x, v), (pbest_x, guide), rngs);
                 evaluate_chunk(bounds, x, dim, f, evals);
                 update_personal_bests(x, dim, evals, pbest_x, pbest);
             });
@@ -657,14 +650,7 @@ impl<S: Fitness> Swarm<S> {
             .zip(keys.par_chunks_mut(CHUNK))
             .enumerate()
             .for_each(|(c, ((((((x, v), pbest_x), rngs), guide), rows), keys))| {
-                let particles = x
-                    .chunks_exact_mut(dim)
-                    .zip(v.chunks_exact_mut(dim))
-                    .zip(pbest_x.chunks_exact(dim))
-                    .zip(guide.chunks_exact(dim));
-                for ((((xi, vi), pi), gi), r) in particles.zip(rngs.iter_mut()) {
-                    move_particle(&s, xi, vi, pi, gi, r);
-                }
+                move_chunk(&s, dim, (x, v), (pbest_x, guide), rngs);
                 key_rows(bounds, f, x, dim, c * CHUNK, rows, keys);
             });
         self.grouped.score(f, dim, &mut self.evals);
@@ -769,6 +755,25 @@ fn move_particle(
         } else {
             (pos.clamp(0.0, 1.0), 0.0)
         };
+    }
+}
+
+/// [`move_particle`] on each particle of a chunk (rows of `dim` values).
+#[inline]
+fn move_chunk(
+    s: &PsoSettings,
+    dim: usize,
+    (x, v): (&mut [f64], &mut [f64]),
+    (pbest_x, guide): (&[f64], &[f64]),
+    rngs: &mut [ChaCha8Rng],
+) {
+    let particles = x
+        .chunks_exact_mut(dim)
+        .zip(v.chunks_exact_mut(dim))
+        .zip(pbest_x.chunks_exact(dim))
+        .zip(guide.chunks_exact(dim));
+    for ((((xi, vi), pi), gi), r) in particles.zip(rngs.iter_mut()) {
+        move_particle(s, xi, vi, pi, gi, r);
     }
 }
 
