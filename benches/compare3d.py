@@ -143,31 +143,44 @@ def opensim_rows() -> None:
 
 def hmil_rows() -> None:
     """(f) HMIL per particle-sample: the planar walk against the 3D walk's sagittal
-    reduction (the device's fast path is design-free, so the model's size must not show)."""
+    reduction (the device's fast path is design-free, so the model's size must not show).
+
+    The search is timed on an ``AugmentedModel`` built once, as ``compare.py`` times
+    ``optimize(aug, 'hmil')``: building it (the walk's precompute, once per walk) is not a
+    per-particle-sample cost. The whole ``optimize(model, gait, ...)`` call, which builds
+    it each time, is printed too."""
     planar = robowalk.HumanModel.default()
     walk = robowalk.Gait.default(planar)
     reduced = robowalk.ExactModel.from_osim(datasets.WALK3D_MODEL).sagittal()
     walk3d = robowalk.Gait.from_opensim(datasets.WALK3D_MOTION, datasets.WALK3D_GRF, model=reduced)
-    rows = []
+    rows, whole_rows = [], []
     for label, model, gait, window in (
         ("planar walk, SSP_L", planar, walk, "SSP_L"),
         ("3D walk (sagittal), SSP_R", reduced, walk3d, "SSP_R"),
     ):
         samples = gait.window(window).size
+        aug = robowalk.AugmentedModel(model, gait)
 
-        def run(model=model, gait=gait, window=window) -> None:
+        def search(aug=aug, window=window) -> None:
+            robowalk.optimize(aug, strategy="hmil", seed=0, window=window)
+
+        def whole(model=model, gait=gait, window=window) -> None:
             robowalk.optimize(model, gait, strategy="hmil", seed=0, window=window)
 
-        run()
-        wall = best(run, repeat=5)
-        res = robowalk.optimize(model, gait, strategy="hmil", seed=0, window=window)
+        search()
+        wall = best(search, repeat=5)
+        wall_whole = best(whole, repeat=5)
+        res = robowalk.optimize(aug, strategy="hmil", seed=0, window=window)
         per = wall / (res.nfev * samples)
         rows.append(per)
+        whole_rows.append(wall_whole / (res.nfev * samples))
         print(
             f"  (f) HMIL {label}: {samples} samples, {res.nfev} evaluations, "
-            f"{wall * 1e3:.1f} ms, {per * 1e9:.1f} ns per particle-sample"
+            f"{wall * 1e3:.1f} ms, {per * 1e9:.1f} ns per particle-sample "
+            f"(with the model built in the call: {wall_whole * 1e3:.1f} ms)"
         )
     print(f"      3D / planar per particle-sample: {rows[1] / rows[0]:.2f}×")
+    print(f"      (with the model built in each call: {whole_rows[1] / whole_rows[0]:.2f}×)")
 
 
 if __name__ == "__main__":
