@@ -518,7 +518,9 @@ impl<S: Fitness> Swarm<S> {
             rngs,
             grouped: Grouped {
                 rows: Vec::new(),
+                keys: Vec::new(),
                 order: Vec::new(),
+                starts: Vec::new(),
                 evals: Vec::new(),
             },
             evaluations: 0,
@@ -535,8 +537,7 @@ impl<S: Fitness> Swarm<S> {
                 .par_chunks(width)
                 .zip(rows.par_chunks_mut(width))
                 .zip(keys.par_chunks_mut(CHUNK))
-                .enumerate()
-                .for_each(|(c, ((x, rows), keys))| key_rows(bounds, f, x, dim, c * CHUNK, rows, keys));
+                .for_each(|((x, rows), keys)| key_rows(bounds, f, x, dim, rows, keys));
             self.grouped.score(f, dim, &mut self.evals);
             update_personal_bests(&self.x, dim, &self.evals, &mut self.pbest_x, &mut self.pbest);
             self.evaluations += self.settings.particles;
@@ -648,10 +649,9 @@ impl<S: Fitness> Swarm<S> {
             .zip(self.guide_x.par_chunks(width))
             .zip(rows.par_chunks_mut(width))
             .zip(keys.par_chunks_mut(CHUNK))
-            .enumerate()
-            .for_each(|(c, ((((((x, v), pbest_x), rngs), guide), rows), keys))| {
+            .for_each(|((((((x, v), pbest_x), rngs), guide), rows), keys)| {
                 move_chunk(&s, dim, (x, v), (pbest_x, guide), rngs);
-                key_rows(bounds, f, x, dim, c * CHUNK, rows, keys);
+                key_rows(bounds, f, x, dim, rows, keys);
             });
         self.grouped.score(f, dim, &mut self.evals);
         update_personal_bests(&self.x, dim, &self.evals, &mut self.pbest_x, &mut self.pbest);
@@ -777,73 +777,105 @@ fn move_chunk(
     }
 }
 
-/// The buffers of a grouped step: the particles' rows (design units) in their order,
-/// each particle's key and index (sorted into key order), and the scores in key order.
+/// The buffers of a grouped step: the particles' rows (design units) and keys in their
+/// order, the particles in key order, the buckets of the counting sort, and the scores
+/// in key order.
 #[derive(Clone, Debug)]
 struct Grouped<S> {
     rows: Vec<f64>,
-    order: Vec<(u64, usize)>,
+    keys: Vec<f64>,
+    order: Vec<usize>,
+    starts: Vec<usize>,
     evals: Vec<S>,
 }
 
 impl<S: Fitness> Grouped<S> {
     /// The rows and keys, sized for `n` particles of `dim` values, to be filled by
     /// [`key_rows`] (in parallel).
-    fn buffers(&mut self, n: usize, dim: usize) -> (&mut [f64], &mut [(u64, usize)]) {
+    fn buffers(&mut self, n: usize, dim: usize) -> (&mut [f64], &mut [f64]) {
         self.rows.resize(n * dim, 0.0);
-        self.order.resize(n, (0, 0));
+        self.keys.resize(n, 0.0);
+        self.order.resize(n, 0);
         self.evals.resize(n, S::WORST);
-        (&mut self.rows, &mut self.order)
+        (&mut self.rows, &mut self.keys)
     }
 
     /// Scores the rows into `out` (particle order), in batches of [`CHUNK`] taken in key
-    /// order: the keys are sorted (the one serial part), each batch gathers its rows
-    /// and is scored in parallel, and the scores go back to their particles.
+    /// order: the particles are ordered by key ([`Grouped::order_by_key`], the one serial
+    /// part), each batch gathers its rows and is scored in parallel, and the scores go
+    /// back to their particles.
     fn score<F: BatchObjective<Score = S> + ?Sized>(&mut self, f: &F, dim: usize, out: &mut [S]) {
-        self.order.sort_unstable();
+        self.order_by_key();
         let rows = &self.rows;
         self.order
             .par_chunks(CHUNK)
             .zip(self.evals.par_chunks_mut(CHUNK))
             .for_each(|(batch, scores)| {
                 let mut x = [0.0; MAX_DIM * CHUNK];
-                for (xi, &(_, i)) in x.chunks_exact_mut(dim).zip(batch) {
+                for (xi, &i) in x.chunks_exact_mut(dim).zip(batch) {
                     xi.copy_from_slice(&rows[i * dim..(i + 1) * dim]);
                 }
                 f.evaluate_rows(&x[..batch.len() * dim], dim, scores);
             });
-        for (score, &(_, i)) in self.evals.iter().zip(&self.order) {
+        for (score, &i) in self.evals.iter().zip(&self.order) {
             out[i] = *score;
+        }
+    }
+
+    /// `order` = the particles by key: a counting sort into as many equal buckets of the
+    /// keys' range as there are particles, in particle order within a bucket (a
+    /// non-finite key goes last). O(n), where a comparison sort of the 500 keys cost
+    /// about 85 000 instructions per step, all of them serial.
+    fn order_by_key(&mut self) {
+        let n = self.keys.len();
+        if n == 0 {
+            return;
+        }
+        let (lo, hi) = self
+            .keys
+            .iter()
+            .filter(|k| k.is_finite())
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &k| {
+                (lo.min(k), hi.max(k))
+            });
+        let scale = if hi > lo { (n - 1) as f64 / (hi - lo) } else { 0.0 };
+        let bucket = |k: f64| {
+            if k.is_finite() && scale.is_finite() {
+                // (non-negative; `as` saturates)
+                (((k - lo) * scale) as usize).min(n - 1)
+            } else {
+                n - 1
+            }
+        };
+        self.starts.clear();
+        self.starts.resize(n + 1, 0);
+        for &k in &self.keys {
+            self.starts[bucket(k) + 1] += 1;
+        }
+        for b in 0..n {
+            self.starts[b + 1] += self.starts[b];
+        }
+        for (i, &k) in self.keys.iter().enumerate() {
+            let b = bucket(k);
+            self.order[self.starts[b]] = i;
+            self.starts[b] += 1;
         }
     }
 }
 
-/// The design rows of the normalized rows `z` (particles `first`, `first + 1`, …) and
-/// their keys with their particle indices.
+/// The design rows of the normalized rows `z` and their keys.
 fn key_rows<F: BatchObjective + ?Sized>(
     bounds: &Bounds,
     f: &F,
     z: &[f64],
     dim: usize,
-    first: usize,
     rows: &mut [f64],
-    keys: &mut [(u64, usize)],
+    keys: &mut [f64],
 ) {
     let particles = z.chunks_exact(dim).zip(rows.chunks_exact_mut(dim));
-    for (k, ((zi, row), key)) in particles.zip(keys.iter_mut()).enumerate() {
+    for ((zi, row), key) in particles.zip(keys.iter_mut()) {
         bounds.denormalize(zi, row);
-        *key = (total_order_bits(f.batch_key(row)), first + k);
-    }
-}
-
-/// The bits of `x` as an integer in the order of [`f64::total_cmp`] (a cheaper sort key).
-#[inline]
-fn total_order_bits(x: f64) -> u64 {
-    let b = x.to_bits();
-    if b >> 63 == 1 {
-        !b
-    } else {
-        b | 1 << 63
+        *key = f.batch_key(row);
     }
 }
 
