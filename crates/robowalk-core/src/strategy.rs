@@ -139,8 +139,8 @@ impl BatchObjective for DesignObjective<'_> {
         }
     }
 
-    /// Yes: the batched cost skips a sample where no lane reaches (docs/model.md §9),
-    /// and designs of a similar reach miss the same samples.
+    /// Yes: the batched cost skips a sample where no lane reaches, and designs of a
+    /// similar reach miss the same samples (docs/model.md §10, "Scoring order").
     fn batches_by_key(&self) -> bool {
         true
     }
