@@ -823,9 +823,9 @@ impl<S: Fitness> Grouped<S> {
     }
 
     /// `order` = the particles by key: a counting sort into as many equal buckets of the
-    /// keys' range as there are particles, in particle order within a bucket (a
-    /// non-finite key goes last). O(n), where a comparison sort of the 500 keys cost
-    /// about 85 000 instructions per step, all of them serial.
+    /// finite keys' range as there are particles, in particle order within a bucket (the
+    /// non-finite keys last, in particle order). O(n), where a comparison sort of the 500
+    /// keys cost about 85 000 instructions per step, all of them serial.
     fn order_by_key(&mut self) {
         let n = self.keys.len();
         if n == 0 {
@@ -839,20 +839,21 @@ impl<S: Fitness> Grouped<S> {
                 (lo.min(k), hi.max(k))
             });
         let scale = if hi > lo { (n - 1) as f64 / (hi - lo) } else { 0.0 };
+        // Buckets 0 to n − 1 for the finite keys, bucket n for the others.
         let bucket = |k: f64| {
             if k.is_finite() && scale.is_finite() {
                 // (non-negative; `as` saturates)
                 (((k - lo) * scale) as usize).min(n - 1)
             } else {
-                n - 1
+                n
             }
         };
         self.starts.clear();
-        self.starts.resize(n + 1, 0);
+        self.starts.resize(n + 2, 0);
         for &k in &self.keys {
             self.starts[bucket(k) + 1] += 1;
         }
-        for b in 0..n {
+        for b in 0..=n {
             self.starts[b + 1] += self.starts[b];
         }
         for (i, &k) in self.keys.iter().enumerate() {
@@ -1370,6 +1371,45 @@ mod tests {
         fn batch_key(&self, x: &[f64]) -> f64 {
             x[0]
         }
+    }
+
+    /// The counting sort orders by key (equal buckets of the range, particle order
+    /// within one), puts non-finite keys last, and always gives a permutation.
+    #[test]
+    fn the_key_order_is_a_permutation_sorted_by_bucket() {
+        let order_of = |keys: &[f64]| {
+            let mut g = Grouped::<Score> {
+                rows: Vec::new(),
+                keys: Vec::new(),
+                order: Vec::new(),
+                starts: Vec::new(),
+                evals: Vec::new(),
+            };
+            g.buffers(keys.len(), 1).1.copy_from_slice(keys);
+            g.order_by_key();
+            g.order
+        };
+        assert_eq!(order_of(&[0.9, 0.1, 0.5, 0.3]), vec![1, 3, 2, 0]);
+        assert_eq!(
+            order_of(&[0.7; 5]),
+            vec![0, 1, 2, 3, 4],
+            "equal keys keep their order"
+        );
+        assert_eq!(
+            order_of(&[f64::NAN, 0.2, f64::INFINITY, 0.1, f64::NEG_INFINITY]),
+            vec![3, 1, 0, 2, 4],
+            "non-finite keys go last, in particle order"
+        );
+        assert_eq!(order_of(&[]), Vec::<usize>::new());
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        let keys: Vec<f64> = (0..500).map(|_| 0.5 + rng.random::<f64>()).collect();
+        let order = order_of(&keys);
+        let mut seen = order.clone();
+        seen.sort_unstable();
+        assert_eq!(seen, (0..500).collect::<Vec<_>>(), "a permutation");
+        // Sorted up to one bucket's width (the range over 499).
+        let width = 1.0 / 499.0;
+        assert!(order.windows(2).all(|w| keys[w[1]] >= keys[w[0]] - width));
     }
 
     #[test]
