@@ -99,6 +99,15 @@ fn reaches(len: &LaneLengths<F8>, chord: &Chord) -> M8 {
     !(p.gt(len.sum) | p.lt(len.diff)) & M8::splat(chord.p != 0.0)
 }
 
+/// §9's reach violation of sample `ctx` per lane: both legs' shortfalls over the
+/// scale, at least the smallest positive double (so a miss by round-off still counts).
+#[inline(always)]
+fn reach_violation(len: &LaneLengths<F8>, ctx: &SampleContext, c: &Constraints) -> F8 {
+    let sl = len.shortfall(F8::splat(ctx.chords[LEFT].p));
+    let sr = len.shortfall(F8::splat(ctx.chords[RIGHT].p));
+    (sl + sr).max(F8::splat(f64::MIN_POSITIVE)) / F8::splat(c.reach_scale)
+}
+
 /// `robot::leg_forces` of leg `leg` at sample `ctx`; `target` = `Some(seat support)`
 /// for the stance leg.
 #[inline(always)]
@@ -276,10 +285,7 @@ fn kernel(
         // lane is `!ok`), before any kinematics.
         if !(reaches(&len, &ctx.chords[LEFT]) & reaches(&len, &ctx.chords[RIGHT])).any() {
             if c.reach {
-                let sl = len.shortfall(F8::splat(ctx.chords[LEFT].p));
-                let sr = len.shortfall(F8::splat(ctx.chords[RIGHT].p));
-                let v = (sl + sr).max(F8::splat(f64::MIN_POSITIVE)) / F8::splat(c.reach_scale);
-                t.violation = t.violation + v;
+                t.violation = t.violation + reach_violation(&len, ctx, c);
             }
             continue;
         }
@@ -288,10 +294,7 @@ fn kernel(
         let ok = kl.reaches & kr.reaches;
         // Where a leg cannot reach, only the reach shortfall counts.
         if c.reach && (!ok).any() {
-            let sl = len.shortfall(F8::splat(ctx.chords[LEFT].p));
-            let sr = len.shortfall(F8::splat(ctx.chords[RIGHT].p));
-            let v = (sl + sr).max(F8::splat(f64::MIN_POSITIVE)) / F8::splat(c.reach_scale);
-            LaneTerms::add(&mut t.violation, !ok, v);
+            LaneTerms::add(&mut t.violation, !ok, reach_violation(&len, ctx, c));
         }
         if !ok.any() {
             continue;

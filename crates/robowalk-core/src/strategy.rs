@@ -145,7 +145,7 @@ impl BatchObjective for DesignObjective<'_> {
         true
     }
 
-    /// `L + r`, the reach.
+    /// `L + r`, the reach (`x₀ = L`, `x₁ = r`, as [`Design::from_vector`] reads them).
     fn batch_key(&self, x: &[f64]) -> f64 {
         x[0] + x[1]
     }
