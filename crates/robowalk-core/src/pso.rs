@@ -454,6 +454,9 @@ pub struct Swarm<S> {
     pbest: Vec<S>,
     /// Where each particle is pulled to (its swarm's best, or its ring's).
     guide_x: Vec<f64>,
+    /// Whether the global guides are their swarms' bests (false until the first
+    /// update, and after the swarms change).
+    guides_current: bool,
     /// First particle of each sub-swarm, and `n` at the end.
     starts: Vec<usize>,
     /// Each sub-swarm's best.
@@ -506,6 +509,7 @@ impl<S: Fitness> Swarm<S> {
             dim,
             pbest_x: x.clone(),
             guide_x: vec![0.5; n * dim],
+            guides_current: false,
             x,
             v,
             pbest: vec![S::WORST; n],
@@ -520,6 +524,7 @@ impl<S: Fitness> Swarm<S> {
                 rows: Vec::new(),
                 keys: Vec::new(),
                 order: Vec::new(),
+                buckets: Vec::new(),
                 starts: Vec::new(),
                 evals: Vec::new(),
             },
@@ -571,11 +576,13 @@ impl<S: Fitness> Swarm<S> {
     fn update_global_best(&mut self) {
         let dim = self.dim;
         for k in 0..self.settings.swarms {
+            let mut moved = !self.guides_current;
             for i in self.starts[k]..self.starts[k + 1] {
                 if self.pbest[i].better_than(&self.group[k]) {
                     self.group[k] = self.pbest[i];
                     self.group_x[k * dim..(k + 1) * dim]
                         .copy_from_slice(&self.pbest_x[i * dim..(i + 1) * dim]);
+                    moved = true;
                 }
             }
             if self.group[k].better_than(&self.gbest) {
@@ -583,26 +590,34 @@ impl<S: Fitness> Swarm<S> {
                 self.gbest_x
                     .copy_from_slice(&self.group_x[k * dim..(k + 1) * dim]);
             }
-        }
-        for k in 0..self.settings.swarms {
-            let (a, b) = (self.starts[k], self.starts[k + 1]);
-            for i in a..b {
-                let src = match self.settings.topology {
-                    Topology::Global => &self.group_x[k * dim..(k + 1) * dim],
-                    Topology::Ring => {
-                        let left = if i == a { b - 1 } else { i - 1 };
-                        let right = if i + 1 == b { a } else { i + 1 };
-                        let mut j = i;
-                        for c in [left, right] {
-                            if self.pbest[c].better_than(&self.pbest[j]) {
-                                j = c;
-                            }
-                        }
-                        &self.pbest_x[j * dim..(j + 1) * dim]
-                    }
-                };
-                self.guide_x[i * dim..(i + 1) * dim].copy_from_slice(src);
+            // A global guide is its swarm's best: rewritten only when that moved.
+            if moved || self.settings.topology == Topology::Ring {
+                self.update_guides(k);
             }
+        }
+        self.guides_current = true;
+    }
+
+    /// Every guide of sub-swarm `k`: its best, or the best of each particle's ring.
+    fn update_guides(&mut self, k: usize) {
+        let dim = self.dim;
+        let (a, b) = (self.starts[k], self.starts[k + 1]);
+        for i in a..b {
+            let src = match self.settings.topology {
+                Topology::Global => &self.group_x[k * dim..(k + 1) * dim],
+                Topology::Ring => {
+                    let left = if i == a { b - 1 } else { i - 1 };
+                    let right = if i + 1 == b { a } else { i + 1 };
+                    let mut j = i;
+                    for c in [left, right] {
+                        if self.pbest[c].better_than(&self.pbest[j]) {
+                            j = c;
+                        }
+                    }
+                    &self.pbest_x[j * dim..(j + 1) * dim]
+                }
+            };
+            self.guide_x[i * dim..(i + 1) * dim].copy_from_slice(src);
         }
     }
 
@@ -649,6 +664,7 @@ impl<S: Fitness> Swarm<S> {
             .zip(self.guide_x.par_chunks(width))
             .zip(rows.par_chunks_mut(width))
             .zip(keys.par_chunks_mut(CHUNK))
+            .with_max_len(task_len(4))
             .for_each(|((((((x, v), pbest_x), rngs), guide), rows), keys)| {
                 move_chunk(&s, dim, (x, v), (pbest_x, guide), rngs);
                 key_rows(bounds, f, x, dim, rows, keys);
@@ -677,6 +693,7 @@ impl<S: Fitness> Swarm<S> {
         self.group_x.clone_from(&self.gbest_x);
         self.pbest_x.copy_from_slice(&self.x);
         self.pbest.copy_from_slice(&self.evals);
+        self.guides_current = false;
         self.update_global_best();
     }
 
@@ -785,6 +802,7 @@ struct Grouped<S> {
     rows: Vec<f64>,
     keys: Vec<f64>,
     order: Vec<usize>,
+    buckets: Vec<usize>,
     starts: Vec<usize>,
     evals: Vec<S>,
 }
@@ -807,9 +825,14 @@ impl<S: Fitness> Grouped<S> {
     fn score<F: BatchObjective<Score = S> + ?Sized>(&mut self, f: &F, dim: usize, out: &mut [S]) {
         self.order_by_key();
         let rows = &self.rows;
+        // The batches go longest reach first (those miss the fewest samples, so cost
+        // the most), and on more than one thread each is a task of its own: the threads
+        // end together. One thread takes them in one run.
         self.order
             .par_chunks(CHUNK)
             .zip(self.evals.par_chunks_mut(CHUNK))
+            .rev()
+            .with_max_len(task_len(1))
             .for_each(|(batch, scores)| {
                 let mut x = [0.0; MAX_DIM * CHUNK];
                 for (xi, &i) in x.chunks_exact_mut(dim).zip(batch) {
@@ -831,36 +854,46 @@ impl<S: Fitness> Grouped<S> {
         if n == 0 {
             return;
         }
-        let (lo, hi) = self
-            .keys
-            .iter()
-            .filter(|k| k.is_finite())
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &k| {
-                (lo.min(k), hi.max(k))
-            });
+        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        for &k in self.keys.iter().filter(|k| k.is_finite()) {
+            lo = if k < lo { k } else { lo };
+            hi = if k > hi { k } else { hi };
+        }
         let scale = if hi > lo { (n - 1) as f64 / (hi - lo) } else { 0.0 };
         // Buckets 0 to n − 1 for the finite keys, bucket n for the others.
-        let bucket = |k: f64| {
-            if k.is_finite() && scale.is_finite() {
+        let finite = scale.is_finite();
+        self.buckets.clear();
+        self.buckets.extend(self.keys.iter().map(|&k| {
+            if k.is_finite() && finite {
                 // (non-negative; `as` saturates)
                 (((k - lo) * scale) as usize).min(n - 1)
             } else {
                 n
             }
-        };
+        }));
         self.starts.clear();
         self.starts.resize(n + 2, 0);
-        for &k in &self.keys {
-            self.starts[bucket(k) + 1] += 1;
+        for &b in &self.buckets {
+            self.starts[b + 1] += 1;
         }
         for b in 0..=n {
             self.starts[b + 1] += self.starts[b];
         }
-        for (i, &k) in self.keys.iter().enumerate() {
-            let b = bucket(k);
-            self.order[self.starts[b]] = i;
-            self.starts[b] += 1;
+        for (i, &b) in self.buckets.iter().enumerate() {
+            let slot = &mut self.starts[b];
+            self.order[*slot] = i;
+            *slot += 1;
         }
+    }
+}
+
+/// The most chunks a parallel task takes: `chunks` on more than one thread (small
+/// tasks, so the threads end together), no limit on one (no task overhead).
+fn task_len(chunks: usize) -> usize {
+    if rayon::current_num_threads() > 1 {
+        chunks
+    } else {
+        usize::MAX
     }
 }
 
@@ -1382,6 +1415,7 @@ mod tests {
                 rows: Vec::new(),
                 keys: Vec::new(),
                 order: Vec::new(),
+                buckets: Vec::new(),
                 starts: Vec::new(),
                 evals: Vec::new(),
             };
@@ -1440,6 +1474,36 @@ mod tests {
         let plain = on(1, false);
         assert!(on(1, true) == plain, "key order changed the run");
         assert!(on(2, true) == plain, "key order on 2 threads changed the run");
+    }
+
+    /// The global guides are rewritten only when their swarm's best moves: after every
+    /// step (and a merge), they equal guides written afresh from the swarms' bests.
+    #[test]
+    fn the_kept_guides_are_the_swarms_bests() {
+        let bounds = Bounds::new(vec![-5.12; 4], vec![5.12; 4]).unwrap();
+        for topology in [Topology::Global, Topology::Ring] {
+            let settings = PsoSettings {
+                particles: 61,
+                swarms: 3,
+                topology,
+                seed: 4,
+                ..PsoSettings::default()
+            };
+            let mut swarm = Swarm::<Score>::new(bounds.clone(), settings).unwrap();
+            let f = Keyed(constrained_rastrigin);
+            swarm.evaluate(&f);
+            for step in 0..40 {
+                if step == 25 {
+                    swarm.merge();
+                }
+                swarm.step(&f);
+                let mut fresh = swarm.clone();
+                for k in 0..fresh.settings.swarms {
+                    fresh.update_guides(k);
+                }
+                assert_eq!(fresh.guide_x, swarm.guide_x, "{topology:?}, step {step}");
+            }
+        }
     }
 
     #[test]
