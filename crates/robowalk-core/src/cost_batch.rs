@@ -13,10 +13,11 @@
 
 use crate::augmented::{Precompute, SampleContext, LEFT, RIGHT};
 use crate::cost::{evaluate, Constraints, CostSpec, CostTerms, Evaluation, Objective};
+use crate::robot::design::link_geometry;
 use crate::robot::dynamics::{lane_forces, LaneForces, LaneGeometry};
 use crate::robot::kinematics::{lane_kinematics, LaneKinematics, LaneLengths};
-use crate::robot::{Chord, Design, LegGeometry};
-use crate::simd::{LaneMask, Real, F8, LANES, M8, V8};
+use crate::robot::{Chord, Design};
+use crate::simd::{LaneMask, Real, F8, LANES, M8};
 use crate::spatial::Vec2;
 use crate::trig::acos_lanes;
 
@@ -53,24 +54,26 @@ crate::dispatch::multiversion! {
 }
 
 /// The designs' geometry, lane by lane (unused lanes repeat the first design), and
-/// their sitting clearances `LL₁`.
+/// their sitting clearances `LL₁`: [`link_geometry`] on lanes, with each lane's sines
+/// and cosines from the C library as in [`LegGeometry::new`](crate::robot::LegGeometry::new).
 fn lane_geometry(pre: &Precompute, designs: &[Design]) -> (LaneGeometry<F8>, LaneLengths<F8>, [f64; LANES]) {
-    let g: [LegGeometry; LANES] =
-        std::array::from_fn(|i| LegGeometry::new(&designs[i.min(designs.len() - 1)], &pre.settings.device));
-    let (l, r) = (F8::from_fn(|i| g[i].l), F8::from_fn(|i| g[i].r));
-    let lanes = LaneGeometry::new(
-        l,
-        r,
-        V8 {
-            x: F8::from_fn(|i| g[i].g1.x),
-            y: F8::from_fn(|i| g[i].g1.y),
-        },
-        F8::from_fn(|i| g[i].i1),
-        F8::from_fn(|i| g[i].i2),
-        pre.settings.device.m1,
-        pre.settings.device.m2,
-    );
-    (lanes, LaneLengths::new(l, r), std::array::from_fn(|i| g[i].ll1))
+    let device = &pre.settings.device;
+    let design = |i: usize| &designs[i.min(designs.len() - 1)];
+    let (l, r) = (F8::from_fn(|i| design(i).l), F8::from_fn(|i| design(i).r));
+    let big_r = F8::from_fn(|i| design(i).big_r);
+    let trig = [0.0, device.theta_r].map(|offset| {
+        let (mut cos, mut sin) = (F8::splat(0.0), F8::splat(0.0));
+        for i in 0..LANES {
+            (cos.0[i], sin.0[i]) = {
+                let phi = design(i).theta_opt + offset;
+                (phi.cos(), phi.sin())
+            };
+        }
+        (cos, sin)
+    });
+    let g = link_geometry(l, r, big_r, trig, device);
+    let lanes = LaneGeometry::new(l, r, g.g1, g.i1, g.i2, device.m1, device.m2);
+    (lanes, LaneLengths::new(l, r), g.ll1.0)
 }
 
 /// One leg's kinematics per lane and where it reaches.

@@ -14,6 +14,7 @@
 //! COM and inertia — a property of the model, not a bug.
 
 use crate::error::{Error, Result};
+use crate::simd::{Real, V2};
 use crate::spatial::Vec2;
 
 /// Settings of the device that the optimizer does not change.
@@ -171,56 +172,114 @@ pub struct LegGeometry {
 }
 
 impl LegGeometry {
-    /// The geometry and mass model of `design`.
+    /// The geometry and mass model of `design`: [`link_geometry`] of its lengths and
+    /// bearing angles.
     pub fn new(design: &Design, device: &DeviceSettings) -> LegGeometry {
         let (l, r, big_r) = (design.l, design.r, design.big_r);
-        let bearing = |phi: f64| Vec2::new(phi.cos(), -phi.sin());
-        let bearing1 = bearing(design.theta_opt);
-        let bearing2 = bearing(design.theta_opt + device.theta_r);
-        let k = Vec2::new(l, 0.0);
-        let b1 = bearing1 * big_r;
-        let b2 = bearing2 * big_r;
-        let ll1 = (l * l + big_r * big_r - 2.0 * l * big_r * design.theta_opt.cos()).sqrt();
-        let ll2 =
-            (l * l + big_r * big_r - 2.0 * l * big_r * (design.theta_opt + device.theta_r).cos()).sqrt();
-        let (g1, i1) = two_rod_inertia(device.m1, [(k, b1, ll1), (k, b2, ll2)]);
+        let angles = [design.theta_opt, design.theta_opt + device.theta_r];
+        let g = link_geometry(l, r, big_r, angles.map(|phi| (phi.cos(), phi.sin())), device);
         LegGeometry {
             l,
             r,
             big_r,
-            ll1,
-            ll2,
-            g1,
-            i1,
-            i2: device.m2 * r * r / 12.0,
+            ll1: g.ll1,
+            ll2: g.ll2,
+            g1: g.g1.vec2(),
+            i1: g.i1,
+            i2: g.i2,
             m1: device.m1,
             m2: device.m2,
-            bearing1,
-            bearing2,
+            bearing1: g.bearing1.vec2(),
+            bearing2: g.bearing2.vec2(),
         }
     }
 }
 
-/// COM and moment of inertia about it of `mass` shared by slender rods (end points and
-/// lengths given) in proportion to their lengths.
-fn two_rod_inertia(mass: f64, rods: [(Vec2, Vec2, f64); 2]) -> (Vec2, f64) {
-    let total: f64 = rods.iter().map(|r| r.2).sum();
-    if total <= 0.0 {
-        return (rods[0].0, 0.0);
+/// The link quantities of a [`LegGeometry`] that depend on the design, per lane.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LinkGeometry<T> {
+    /// `LL₁`, `LL₂` (m).
+    pub ll1: T,
+    /// See `ll1`.
+    pub ll2: T,
+    /// Upper-link COM relative to O in `(e₁, e₁')` coordinates (m).
+    pub g1: V2<T>,
+    /// Link moments of inertia about their COMs (kg·m²).
+    pub i1: T,
+    /// See `i1`.
+    pub i2: T,
+    /// Bearing directions from O in `(e₁, e₁')` coordinates (unit vectors).
+    pub bearing1: V2<T>,
+    /// See `bearing1`.
+    pub bearing2: V2<T>,
+}
+
+/// The link geometry of lengths `l`, `r`, `big_r` (per lane) with the bearings at
+/// `φ₁ = θopt` and `φ₂ = θopt + θR`, given as `[(cos φ₁, sin φ₁), (cos φ₂, sin φ₂)]`:
+/// the one implementation of [`LegGeometry::new`] (`T = f64`) and of the batched cost's
+/// eight designs at once (the same IEEE operations lane by lane, so the same bits).
+#[inline(always)]
+pub fn link_geometry<T: Real>(
+    l: T,
+    r: T,
+    big_r: T,
+    [(c1, s1), (c2, s2)]: [(T, T); 2],
+    device: &DeviceSettings,
+) -> LinkGeometry<T> {
+    let bearing1 = V2 { x: c1, y: -s1 };
+    let bearing2 = V2 { x: c2, y: -s2 };
+    let k = V2 {
+        x: l,
+        y: T::splat(0.0),
+    };
+    let (ll1, ll2) = (bearing_distance(l, big_r, c1), bearing_distance(l, big_r, c2));
+    let rods = [(k, bearing1.scale(big_r), ll1), (k, bearing2.scale(big_r), ll2)];
+    let (g1, i1) = two_rod_inertia(device.m1, rods);
+    LinkGeometry {
+        ll1,
+        ll2,
+        g1,
+        i1,
+        i2: T::splat(device.m2) * r * r / T::splat(12.0),
+        bearing1,
+        bearing2,
     }
-    let com = rods.iter().fold(Vec2::ZERO, |s, (a, b, len)| {
-        s + (*a + *b) * (0.5 * mass * len / total)
-    });
-    let com = com * (1.0 / mass.max(f64::MIN_POSITIVE));
-    let inertia = rods
-        .iter()
-        .map(|(a, b, len)| {
-            let m = mass * len / total;
-            let mid = (*a + *b) * 0.5;
-            m * (len * len / 12.0 + (mid - com).norm_squared())
-        })
-        .sum();
-    (com, inertia)
+}
+
+/// `|K B| = √(L² + R² − 2 L R cos φ)` (law of cosines) for a bearing at angle `φ`.
+#[inline(always)]
+fn bearing_distance<T: Real>(l: T, big_r: T, cos_phi: T) -> T {
+    (l * l + big_r * big_r - T::splat(2.0) * l * big_r * cos_phi).sqrt()
+}
+
+/// COM and moment of inertia about it of `mass` shared by slender rods (end points and
+/// lengths given) in proportion to their lengths; where the lengths add up to `≤ 0`,
+/// the first rod's start and no inertia.
+#[inline(always)]
+fn two_rod_inertia<T: Real>(mass: f64, rods: [(V2<T>, V2<T>, T); 2]) -> (V2<T>, T) {
+    let s = T::splat;
+    let total = rods[0].2 + rods[1].2;
+    let mut com = V2 { x: s(0.0), y: s(0.0) };
+    for (a, b, len) in rods {
+        com = com + (a + b).scale(s(0.5 * mass) * len / total);
+    }
+    let com = com.scale(s(1.0 / mass.max(f64::MIN_POSITIVE)));
+    let mut inertia = [s(0.0); 2];
+    for (i, (a, b, len)) in rods.into_iter().enumerate() {
+        let m = s(mass) * len / total;
+        let off = (a + b).scale(s(0.5)) - com;
+        inertia[i] = m * (len * len / s(12.0) + off.dot(off));
+    }
+    // `total ≤ 0` (with NaN not `≤ 0`).
+    let none = total.lt(s(0.0)) | (total.finite() & !total.gt(s(0.0)));
+    let start = rods[0].0;
+    (
+        V2 {
+            x: T::select(none, start.x, com.x),
+            y: T::select(none, start.y, com.y),
+        },
+        T::select(none, s(0.0), inertia[0] + inertia[1]),
+    )
 }
 
 #[cfg(test)]
