@@ -620,6 +620,47 @@ fn summary(s: &Setting, since: SystemTime) {
 // ---------------------------------------------------------------------------------------
 // Fixed workloads for `valgrind --tool=callgrind` and the bit-identity check (no criterion).
 
+/// HMIL on a one-thread and a two-thread pool in 12 alternate blocks of ten runs: each
+/// block's fastest run, and over the blocks the fastest and the median of each pool
+/// and the median of the blocks' ratios.
+fn thread_ratio(s: &Setting) {
+    let pool = |n| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build()
+            .expect("pool")
+    };
+    let fastest_of_ten = |p: &rayon::ThreadPool| {
+        (0..10)
+            .map(|_| {
+                let t0 = std::time::Instant::now();
+                p.install(|| black_box(s.run(Strategy::Hmil)));
+                t0.elapsed().as_secs_f64() * 1e3
+            })
+            .fold(f64::INFINITY, f64::min)
+    };
+    let (one, two) = (pool(1), pool(2));
+    let blocks: Vec<(f64, f64)> = (0..12)
+        .map(|_| (fastest_of_ten(&one), fastest_of_ten(&two)))
+        .collect();
+    let sorted = |f: &dyn Fn(&(f64, f64)) -> f64| {
+        let mut v: Vec<f64> = blocks.iter().map(f).collect();
+        v.sort_by(f64::total_cmp);
+        v
+    };
+    let (t1, t2, r) = (sorted(&|b| b.0), sorted(&|b| b.1), sorted(&|b| b.0 / b.1));
+    println!(
+        "HMIL 1 thread: fastest {:.2} ms, median {:.2}; 2 threads: fastest {:.2}, median {:.2}; \
+         1 -> 2 threads: {:.3}x fastest / fastest, {:.3}x median ratio",
+        t1[0],
+        t1[6],
+        t2[0],
+        t2[6],
+        t1[0] / t2[0],
+        r[6]
+    );
+}
+
 /// `ROBOWALK_BENCH_FIXED=<what>`: runs one fixed workload and exits (instruction counts
 /// under callgrind are repeatable on a loaded host, wall-clock times are not):
 /// * `j3_batch8`: 1000 × `evaluate_many` of the `cost/j3_batch8` designs;
@@ -628,6 +669,8 @@ fn summary(s: &Setting, since: SystemTime) {
 ///   50 blocks of 2000 calls per call (a loaded host slows some blocks, rarely all);
 /// * `rnea3d`: the same for the 3D `rnea` on gait2392 at the `tree3d/rnea` state;
 /// * `hmil`: one HMIL run at the paper's size (the strategy's own instructions);
+/// * `ratio`: [`thread_ratio`], HMIL on one and two threads in alternate blocks (a slow
+///   spell of a shared host slows both alike);
 /// * `bits`: prints an FNV hash of the bits of `cost::evaluate` and `evaluate_many` on
 ///   4000 random designs (both objectives, whole walk and window) and of the three
 ///   strategies' optima, to compare before and after a change.
@@ -673,6 +716,7 @@ fn fixed(s: &Setting, what: &str) {
         "hmil" => {
             black_box(s.run(Strategy::Hmil));
         }
+        "ratio" => thread_ratio(s),
         "bits" => {
             let mut h: u64 = 0xcbf2_9ce4_8422_2325;
             let mut eat = |v: f64| {
