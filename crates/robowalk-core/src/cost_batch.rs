@@ -19,7 +19,7 @@ use crate::robot::kinematics::{lane_kinematics, LaneKinematics, LaneLengths};
 use crate::robot::{Chord, Design};
 use crate::simd::{LaneMask, Real, F8, LANES, M8};
 use crate::spatial::Vec2;
-use crate::trig::acos_lanes;
+use crate::trig::{acos_lanes, sin_cos_slice};
 
 /// Scores `designs` (any number) over `window` into `out`, eight at a time.
 pub fn evaluate_many(
@@ -53,27 +53,46 @@ crate::dispatch::multiversion! {
     ) = kernel, baseline portable;
 }
 
-/// The designs' geometry, lane by lane (unused lanes repeat the first design), and
-/// their sitting clearances `LL₁`: [`link_geometry`] on lanes, with each lane's sines
-/// and cosines from the C library as in [`LegGeometry::new`](crate::robot::LegGeometry::new).
-fn lane_geometry(pre: &Precompute, designs: &[Design]) -> (LaneGeometry<F8>, LaneLengths<F8>, [f64; LANES]) {
+crate::dispatch::multiversion! {
+    targets = ["avx512f", "avx2"];
+    /// The designs' geometry, lane by lane (unused lanes repeat the first design), and
+    /// their sitting clearances `LL₁`: [`link_geometry`] on lanes, with the bearing
+    /// angles' sines and cosines by [`sin_cos_slice`] (the bits of
+    /// [`trig::sin_cos`](crate::trig::sin_cos), which
+    /// [`LegGeometry::new`](crate::robot::LegGeometry::new) takes).
+    fn lane_geometry(pre: &Precompute, designs: &[Design]) -> (LaneGeometry<F8>, LaneLengths<F8>, [f64; LANES])
+        = designs_on_lanes, baseline lane_geometry_portable;
+}
+
+/// The body of [`lane_geometry`]'s versions.
+#[inline(always)]
+fn designs_on_lanes(
+    pre: &Precompute,
+    designs: &[Design],
+) -> (LaneGeometry<F8>, LaneLengths<F8>, [f64; LANES]) {
     let device = &pre.settings.device;
     let design = |i: usize| &designs[i.min(designs.len() - 1)];
     let (l, r) = (F8::from_fn(|i| design(i).l), F8::from_fn(|i| design(i).r));
     let big_r = F8::from_fn(|i| design(i).big_r);
-    let trig = [0.0, device.theta_r].map(|offset| {
-        let (mut cos, mut sin) = (F8::splat(0.0), F8::splat(0.0));
-        for i in 0..LANES {
-            (cos.0[i], sin.0[i]) = {
-                let phi = design(i).theta_opt + offset;
-                (phi.cos(), phi.sin())
-            };
-        }
-        (cos, sin)
-    });
+    // φ₁ of every lane, then φ₂ = φ₁ + θR.
+    let mut phi = [0.0; 2 * LANES];
+    for (k, phi) in phi.iter_mut().enumerate() {
+        *phi = design(k % LANES).theta_opt + if k < LANES { 0.0 } else { device.theta_r };
+    }
+    let (mut sin, mut cos) = ([0.0; 2 * LANES], [0.0; 2 * LANES]);
+    sin_cos_slice(&phi, &mut sin, &mut cos);
+    let lane = |v: &[f64; 2 * LANES], k: usize| F8::from_fn(|i| v[k * LANES + i]);
+    let trig = [0, 1].map(|k| (lane(&cos, k), lane(&sin, k)));
     let g = link_geometry(l, r, big_r, trig, device);
     let lanes = LaneGeometry::new(l, r, g.g1, g.i1, g.i2, device.m1, device.m2);
     (lanes, LaneLengths::new(l, r), g.ll1.0)
+}
+
+crate::dispatch::multiversion! {
+    targets = ["avx512f", "avx2"];
+    /// [`acos_lanes`] of eight lanes, a function of its own (only the samples where a
+    /// lane is over the θ₂ limit need it) with the best vector instructions the CPU has.
+    fn acos8(x: [f64; LANES]) -> [f64; LANES] = acos_lanes, baseline acos8_portable;
 }
 
 /// One leg's kinematics per lane and where it reaches.
@@ -231,7 +250,7 @@ impl LaneTerms {
             let cos2 = k.kin.cos_theta2;
             let over = ok & cos2.gt(cos_min);
             if over.any() {
-                let theta2 = F8(acos_lanes(cos2.0.map(|v| v.min(1.0))));
+                let theta2 = F8(acos8(cos2.0.map(|v| v.min(1.0))));
                 let v = (F8::splat(c.theta2_min) - theta2) / F8::splat(c.theta2_scale);
                 Self::add(&mut self.violation, over, v);
             }

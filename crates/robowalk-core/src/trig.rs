@@ -206,7 +206,10 @@ pub fn acos(x: f64) -> f64 {
 pub fn acos_lanes<const W: usize>(x: [f64; W]) -> [f64; W] {
     let ax = each::<W>(|k| x[k].abs());
     // z = x² for |x| < 1/2, else (1 − |x|)/2 (exact for |x| ≥ 1/2).
-    let small: [bool; W] = std::array::from_fn(|k| ax[k] < 0.5);
+    let mut small = [false; W];
+    for (k, m) in small.iter_mut().enumerate() {
+        *m = ax[k] < 0.5;
+    }
     let z = each::<W>(|k| blend(small[k], x[k] * x[k], (1.0 - ax[k]) * 0.5));
     let p = each::<W>(|k| {
         z[k] * (PS[0] + z[k] * (PS[1] + z[k] * (PS[2] + z[k] * (PS[3] + z[k] * (PS[4] + z[k] * PS[5])))))
@@ -236,10 +239,15 @@ fn blend(m: bool, a: f64, b: f64) -> f64 {
     f64::from_bits((a.to_bits() & m) | (b.to_bits() & !m))
 }
 
-/// `[f(0), f(1), …]`: one element-wise step over the lanes.
+/// `[f(0), f(1), …]`: one element-wise step over the lanes (a plain loop, which is
+/// inlined and vectorized where `std::array::from_fn` was left a call).
 #[inline(always)]
 fn each<const W: usize>(f: impl Fn(usize) -> f64) -> [f64; W] {
-    std::array::from_fn(f)
+    let mut out = [0.0; W];
+    for (k, o) in out.iter_mut().enumerate() {
+        *o = f(k);
+    }
+    out
 }
 
 #[cfg(test)]

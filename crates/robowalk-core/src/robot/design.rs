@@ -16,6 +16,7 @@
 use crate::error::{Error, Result};
 use crate::simd::{Real, V2};
 use crate::spatial::Vec2;
+use crate::trig;
 
 /// Settings of the device that the optimizer does not change.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -173,11 +174,12 @@ pub struct LegGeometry {
 
 impl LegGeometry {
     /// The geometry and mass model of `design`: [`link_geometry`] of its lengths and
-    /// bearing angles.
+    /// bearing angles (their sines and cosines by [`trig::sin_cos`], whose bits the
+    /// batched cost's vector lanes give too).
     pub fn new(design: &Design, device: &DeviceSettings) -> LegGeometry {
         let (l, r, big_r) = (design.l, design.r, design.big_r);
         let angles = [design.theta_opt, design.theta_opt + device.theta_r];
-        let g = link_geometry(l, r, big_r, angles.map(|phi| (phi.cos(), phi.sin())), device);
+        let g = link_geometry(l, r, big_r, angles.map(|phi| swap(trig::sin_cos(phi))), device);
         LegGeometry {
             l,
             r,
@@ -193,6 +195,11 @@ impl LegGeometry {
             bearing2: g.bearing2.vec2(),
         }
     }
+}
+
+/// `(b, a)` of `(a, b)`.
+fn swap((a, b): (f64, f64)) -> (f64, f64) {
+    (b, a)
 }
 
 /// The link quantities of a [`LegGeometry`] that depend on the design, per lane.
