@@ -20,6 +20,7 @@ use crate::robot::{Chord, Design};
 use crate::simd::{LaneMask, Real, F8, LANES, M8};
 use crate::spatial::Vec2;
 use crate::trig::{acos_lanes, sin_cos_slice};
+use rayon::prelude::*;
 
 /// Scores `designs` (any number) over `window` into `out`, eight at a time.
 pub fn evaluate_many(
@@ -38,6 +39,34 @@ pub fn evaluate_many(
             evaluate_lanes(pre, window, chunk, spec, slots);
         }
     }
+}
+
+/// [`evaluate_many`] of any number of designs in parallel, in batches of designs of
+/// similar reach `L + r` (docs/model.md §10, "Scoring order": designs that miss the
+/// same samples share a batch, and a sample no design of a batch reaches is skipped).
+/// The evaluations come back in `designs`' order, each the same bits as on its own.
+pub fn evaluate_all(
+    pre: &Precompute,
+    window: &[SampleContext],
+    designs: &[Design],
+    spec: &CostSpec,
+) -> Vec<Evaluation> {
+    let mut order: Vec<usize> = (0..designs.len()).collect();
+    let reach = |i: usize| designs[i].l + designs[i].r;
+    // A stable sort: equal reaches keep their order, so the batches are the same on
+    // any number of threads.
+    order.sort_by(|&a, &b| reach(a).total_cmp(&reach(b)));
+    let sorted: Vec<Design> = order.iter().map(|&i| designs[i]).collect();
+    let mut scored = vec![Evaluation::WORST; designs.len()];
+    sorted
+        .par_chunks(LANES)
+        .zip(scored.par_chunks_mut(LANES))
+        .for_each(|(batch, out)| evaluate_many(pre, window, batch, spec, out));
+    let mut out = vec![Evaluation::WORST; designs.len()];
+    for (&i, e) in order.iter().zip(scored) {
+        out[i] = e;
+    }
+    out
 }
 
 crate::dispatch::multiversion! {
@@ -367,14 +396,11 @@ mod tests {
     use rand::{RngExt, SeedableRng};
     use rand_chacha::ChaCha8Rng;
 
-    #[test]
-    fn batched_evaluations_are_bit_identical_to_the_scalar_ones() {
-        let pre = precompute(quarters(40));
-        let mut rng = ChaCha8Rng::seed_from_u64(9);
-        // 25 whole chunks without offsets (the SIMD kernel), one chunk with an offset
-        // design (the scalar path for all eight), then a partial chunk of three (SIMD,
-        // unused lanes): all but one chunk compare the SIMD kernel with the scalar cost.
-        let designs: Vec<Design> = (0..211)
+    /// `n` random designs from `seed` over the search box and beyond; those `offset`
+    /// picks move O (the scalar path).
+    fn random_designs(n: usize, seed: u64, offset: impl Fn(usize) -> bool) -> Vec<Design> {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        (0..n)
             .map(|i| {
                 let mut d = Design::new(
                     0.2 + 0.5 * rng.random::<f64>(),
@@ -382,12 +408,21 @@ mod tests {
                     0.1 + 0.5 * rng.random::<f64>(),
                     (5.0 + 50.0 * rng.random::<f64>()).to_radians(),
                 );
-                if i == 203 {
+                if offset(i) {
                     d.o_offset = Vec2::new(0.02, -0.01);
                 }
                 d
             })
-            .collect();
+            .collect()
+    }
+
+    #[test]
+    fn batched_evaluations_are_bit_identical_to_the_scalar_ones() {
+        let pre = precompute(quarters(40));
+        // 25 whole chunks without offsets (the SIMD kernel), one chunk with an offset
+        // design (the scalar path for all eight), then a partial chunk of three (SIMD,
+        // unused lanes): all but one chunk compare the SIMD kernel with the scalar cost.
+        let designs = random_designs(211, 9, |i| i == 203);
         let simd_chunks = designs
             .chunks(LANES)
             .filter(|c| !c.iter().any(Design::has_offsets))
@@ -414,6 +449,33 @@ mod tests {
             }
             assert!(reached > 50, "too few designs reach: {reached}");
         }
+    }
+
+    /// Batching by reach reorders the work only: every evaluation is the one of the
+    /// design alone, in the designs' order, on one thread and on two.
+    #[test]
+    fn evaluate_all_batches_by_reach_and_keeps_the_order() {
+        let pre = precompute(quarters(40));
+        let designs = random_designs(203, 21, |i| i % 50 == 7);
+        let spec = CostSpec::new(Objective::HumanInTheLoop);
+        let alone: Vec<Evaluation> = designs
+            .iter()
+            .map(|d| evaluate(&pre, &pre.samples, d, &spec))
+            .collect();
+        for threads in [1, 2] {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap();
+            let all = pool.install(|| evaluate_all(&pre, &pre.samples, &designs, &spec));
+            assert_eq!(all.len(), designs.len());
+            for (a, b) in alone.iter().zip(&all) {
+                assert_eq!(a.cost.to_bits(), b.cost.to_bits());
+                assert_eq!(a.violation.to_bits(), b.violation.to_bits());
+                assert_eq!(a.terms, b.terms);
+            }
+        }
+        assert!(evaluate_all(&pre, &pre.samples, &[], &spec).is_empty());
     }
 
     /// The kernel has no finiteness test of its own (see [`LaneTerms`]): a non-finite

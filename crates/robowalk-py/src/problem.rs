@@ -4,18 +4,16 @@
 use numpy::{PyReadonlyArrayDyn, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use rayon::prelude::*;
 use robowalk_core::analysis::{analyze, Analysis, LegSeries, SlowPath};
 use robowalk_core::augmented::{
     Attachment, AugmentedSettings, Phase, Precompute, ResponseLayout, TreeAttachment, TreeUser, LEFT, RIGHT,
 };
 use robowalk_core::cost::{CostSpec, Evaluation, Objective};
-use robowalk_core::cost_batch::evaluate_many;
+use robowalk_core::cost_batch::evaluate_all;
 use robowalk_core::human::batch::States;
 use robowalk_core::population::{self, Aggregate, Subject};
 use robowalk_core::pso::{Bounds, Progress, PsoSettings, StopReason, Topology};
 use robowalk_core::robot::{Design, LegGeometry};
-use robowalk_core::simd::LANES;
 use robowalk_core::spatial::Vec2;
 use robowalk_core::spatial3::Vec3;
 use robowalk_core::strategy::{self, window_samples, Strategy, StrategyResult};
@@ -748,14 +746,7 @@ impl Problem {
             .collect::<PyResult<Vec<_>>>()?;
         let evals = run_detached(py, || {
             let samples = window_samples(&self.pre, &window)?;
-            let mut evals = vec![Evaluation::WORST; parsed.len()];
-            parsed
-                .par_chunks(LANES)
-                .zip(evals.par_chunks_mut(LANES))
-                .for_each(|(designs, out)| {
-                    evaluate_many(&self.pre, &samples, designs, &spec, out);
-                });
-            Ok(evals)
+            Ok(evaluate_all(&self.pre, &samples, &parsed, &spec))
         })?;
         evaluation_columns(py, evals.iter())
     }
