@@ -520,14 +520,7 @@ impl<S: Fitness> Swarm<S> {
             gbest: S::WORST,
             evals: vec![S::WORST; n],
             rngs,
-            grouped: Grouped {
-                rows: Vec::new(),
-                keys: Vec::new(),
-                order: Vec::new(),
-                buckets: Vec::new(),
-                starts: Vec::new(),
-                evals: Vec::new(),
-            },
+            grouped: Grouped::default(),
             evaluations: 0,
         })
     }
@@ -543,10 +536,7 @@ impl<S: Fitness> Swarm<S> {
                 .zip(rows.par_chunks_mut(width))
                 .zip(keys.par_chunks_mut(CHUNK))
                 .for_each(|((x, rows), keys)| key_rows(bounds, f, x, dim, rows, keys));
-            self.grouped.score(f, dim, &mut self.evals);
-            update_personal_bests(&self.x, dim, &self.evals, &mut self.pbest_x, &mut self.pbest);
-            self.evaluations += self.settings.particles;
-            return self.update_global_best();
+            return self.score_grouped(f);
         }
         self.x
             .par_chunks(width)
@@ -669,9 +659,14 @@ impl<S: Fitness> Swarm<S> {
                 move_chunk(&s, dim, (x, v), (pbest_x, guide), rngs);
                 key_rows(bounds, f, x, dim, rows, keys);
             });
-        self.grouped.score(f, dim, &mut self.evals);
-        update_personal_bests(&self.x, dim, &self.evals, &mut self.pbest_x, &mut self.pbest);
-        self.evaluations += s.particles;
+        self.score_grouped(f);
+    }
+
+    /// Scores the rows and keys [`key_rows`] filled in key order, then updates the bests.
+    fn score_grouped<F: BatchObjective<Score = S> + ?Sized>(&mut self, f: &F) {
+        self.grouped.score(f, self.dim, &mut self.evals);
+        update_personal_bests(&self.x, self.dim, &self.evals, &mut self.pbest_x, &mut self.pbest);
+        self.evaluations += self.settings.particles;
         self.update_global_best();
     }
 
@@ -805,6 +800,20 @@ struct Grouped<S> {
     buckets: Vec<usize>,
     starts: Vec<usize>,
     evals: Vec<S>,
+}
+
+impl<S> Default for Grouped<S> {
+    /// Empty buffers (sized by [`Grouped::buffers`]).
+    fn default() -> Grouped<S> {
+        Grouped {
+            rows: Vec::new(),
+            keys: Vec::new(),
+            order: Vec::new(),
+            buckets: Vec::new(),
+            starts: Vec::new(),
+            evals: Vec::new(),
+        }
+    }
 }
 
 impl<S: Fitness> Grouped<S> {
@@ -1411,14 +1420,7 @@ mod tests {
     #[test]
     fn the_key_order_is_a_permutation_sorted_by_bucket() {
         let order_of = |keys: &[f64]| {
-            let mut g = Grouped::<Score> {
-                rows: Vec::new(),
-                keys: Vec::new(),
-                order: Vec::new(),
-                buckets: Vec::new(),
-                starts: Vec::new(),
-                evals: Vec::new(),
-            };
+            let mut g = Grouped::<Score>::default();
             g.buffers(keys.len(), 1).1.copy_from_slice(keys);
             g.order_by_key();
             g.order

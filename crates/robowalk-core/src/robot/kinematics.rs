@@ -248,6 +248,13 @@ impl<T: Real> LaneLengths<T> {
 /// and `L k` are kept for the dynamics.
 #[inline(always)]
 pub fn lane_kinematics<T: Real>(len: &LaneLengths<T>, chord: &Chord) -> LaneKinematics<T> {
+    kinematics_and_rates(len, chord).0
+}
+
+/// [`lane_kinematics`] with the two values it computes on the way that only the scalar
+/// [`leg_kinematics`] keeps: `hP` and `θ̇₁₂` (inlined, so the lanes drop them).
+#[inline(always)]
+fn kinematics_and_rates<T: Real>(len: &LaneLengths<T>, chord: &Chord) -> (LaneKinematics<T>, T, T) {
     let s = T::splat;
     let (l, r) = (len.l, len.r);
     let (p, inv_p) = (s(chord.p), s(chord.inv_p));
@@ -262,7 +269,7 @@ pub fn lane_kinematics<T: Real>(len: &LaneLengths<T>, chord: &Chord) -> LaneKine
     let w1 = rk * w.dot(e2);
     let w12 = lk * w.dot(e1);
     let z = V2::splat(chord.z) + e1.scale(l * w1 * w1) + e2.scale(r * w12 * w12);
-    LaneKinematics {
+    let k = LaneKinematics {
         e1,
         e2,
         cos_theta2: (a * p - len.l2) * len.lr_inv,
@@ -271,7 +278,8 @@ pub fn lane_kinematics<T: Real>(len: &LaneLengths<T>, chord: &Chord) -> LaneKine
         a12: lk * z.dot(e1),
         rk,
         lk,
-    }
+    };
+    (k, hp, w12)
 }
 
 /// The knee's coordinates along the chord and off it, `a = (L² − r² + P²)/(2P)` and
@@ -286,18 +294,15 @@ fn knee_offsets<T: Real>(len: &LaneLengths<T>, chord: &Chord) -> (T, T) {
 
 /// Inverse kinematics and rates of a leg of lengths `l`, `r` over `chord`; `None` when
 /// E is out of reach: [`lane_kinematics`] on one lane, with `sin θ₂ = −hP/(L r)` and
-/// `θ̇₁₂ = L k (w·e₁)` computed as there.
+/// `θ̇₁₂ = L k (w·e₁)` from its own `hP` and `θ̇₁₂`.
 #[inline(always)]
 pub fn leg_kinematics(l: f64, r: f64, chord: &Chord) -> Option<LegKinematics> {
     if reach_shortfall(l, r, chord.p) > 0.0 || chord.p == 0.0 {
         return None;
     }
     let len = LaneLengths::new(l, r);
-    let (_, h) = knee_offsets(&len, chord);
-    let sin_theta2 = -(h * chord.p) * len.lr_inv;
-    let k = lane_kinematics(&len, chord);
-    let w12 = k.lk * V2::<f64>::splat(chord.w).dot(k.e1);
-    Some(LegKinematics::from_lane(k, sin_theta2, w12))
+    let (k, hp, w12) = kinematics_and_rates(&len, chord);
+    Some(LegKinematics::from_lane(k, -hp * len.lr_inv, w12))
 }
 
 /// [`leg_kinematics`] between two points.
